@@ -1,0 +1,24 @@
+# FAME: functionality-aware model evolution of part-segmented 3D shapes.
+# Run `snakemake --cores 2`; every key of config.yaml is described in
+# schemas/config.schema.yaml.
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
+
+
+configfile: "config.yaml"
+
+
+validate(config, "schemas/config.schema.yaml")
+
+
+include: "rules/common.smk"
+include: "rules/library.smk"
+include: "rules/preprocess.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        library_targets(),
+        shape_targets(),

@@ -1,0 +1,27 @@
+# FAME workflow configuration. Every key is described in schemas/config.schema.yaml.
+seed: 0
+
+library:
+  # Categories of the procedural library, and objects of no category.
+  kinds: [chair, stool, bench, sofa, bed, crib, table, desk, tv_bench, shelf, cabinet,
+          basket, cart, stroller, coat_stand, rocking_horse]
+  count: 20
+  seed: 0
+
+# The parent set: shapes in FAME's format (ID.json + ID.ply), one folder.
+parents: data/parents
+
+# Real segmented shapes to import (the segment stage). Each entry becomes
+# results/shapes/ID.json; see the README's "Your own shapes".
+inputs:
+  - id: stool_parts
+    path: data/examples/stool_parts
+
+preprocess:
+  points: 2048
+  min_points_per_part: 16
+  contact_threshold: 0.01
+  contact_spread: 0.05
+  contact_samples: 20000
+  group_max_added: 4
+  group_max_per_base: 12

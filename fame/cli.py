@@ -1,0 +1,164 @@
+"""The ``fame`` command line: single-shape work and benchmarks.
+
+Every command calls the same package functions as the workflow. Bad input ends
+with one line ``fame: error: FILE [FIELD]: what is wrong`` and exit status 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from .errors import FameError
+
+
+def cmd_library(args):
+    from .library import build_library
+
+    paths = build_library(args.category, args.count, args.seed, args.output)
+    print(f"wrote {len(paths)} {args.category} shapes to {args.output}", file=sys.stderr)
+
+
+def cmd_render(args):
+    from .render import render_shape
+    from .shape import load_shape
+
+    render_shape(load_shape(args.shape), args.output, size=args.size)
+
+
+def cmd_sheet(args):
+    from .render import sheet_from_dir
+
+    sheet_from_dir(args.directory, args.output, columns=args.columns, tile=args.tile,
+                   title=args.title)
+
+
+def cmd_import(args):
+    from .importer import import_tree
+
+    written, errors = import_tree(args.source, args.output, shape_id=args.id,
+                                  category=args.category, labels_file=args.labels,
+                                  up_axis=args.up)
+    for path in written:
+        print(path)
+    for err in errors:
+        print(f"fame: error: {err}", file=sys.stderr)
+    print(f"imported {len(written)}, failed {len(errors)}", file=sys.stderr)
+    if errors:
+        sys.exit(1)
+
+
+def cmd_preprocess(args):
+    from .atomic import write_json
+    from .preprocess import PreprocessParams, preprocess_shape
+    from .sampling import save_points
+    from .shape import load_shape
+
+    shape = load_shape(args.shape)
+    params = PreprocessParams(points=args.points, seed=args.seed)
+    cloud, contacts, groups = preprocess_shape(shape, params)
+    out = Path(args.output)
+    stem = Path(args.shape).stem
+    save_points(cloud, out / f"{stem}.points.ply")
+    write_json(out / f"{stem}.contacts.json", contacts)
+    write_json(out / f"{stem}.groups.json", groups)
+    print(json.dumps({"id": shape.id, "points": len(cloud), "contact_pairs": len(contacts["pairs"]),
+                      "connected": contacts["graph"]["connected"], "groups": len(groups["groups"])}))
+
+
+def cmd_inspect(args):
+    from .shape import load_shape
+
+    shape = load_shape(args.shape)
+    lo, hi = shape.vertices.min(0), shape.vertices.max(0)
+    print(json.dumps({"id": shape.id, "categories": shape.categories,
+                      "parts": [p.to_json() for p in shape.parts],
+                      "faces": int(len(shape.faces)), "bounds": [lo.tolist(), hi.tolist()]},
+                     indent=1))
+
+
+def cmd_bench(args):
+    from . import bench
+
+    result = bench.run(args.what, repeats=args.repeats)
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
+def cmd_eval(args):
+    from . import evaluate
+
+    result = evaluate.run(args.what, args.data)
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
+def parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``fame`` command."""
+    p = argparse.ArgumentParser(prog="fame", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True)
+
+    s = sub.add_parser("library", help="generate procedural shapes of one category")
+    s.add_argument("--category", required=True)
+    s.add_argument("--count", type=int, default=20)
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("-o", "--output", required=True, help="output folder")
+    s.set_defaults(func=cmd_library)
+
+    s = sub.add_parser("render", help="render one shape to PNG")
+    s.add_argument("shape")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--size", type=int, default=800)
+    s.set_defaults(func=cmd_render)
+
+    s = sub.add_parser("sheet", help="contact sheet of all shapes in a folder")
+    s.add_argument("directory")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--columns", type=int, default=None)
+    s.add_argument("--tile", type=int, default=300)
+    s.add_argument("--title", default=None)
+    s.set_defaults(func=cmd_sheet)
+
+    s = sub.add_parser("import", help="import real segmented shapes (a folder of part meshes, "
+                                      "a segmented mesh, or a folder of such models)")
+    s.add_argument("source")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--id", default=None)
+    s.add_argument("--category", default=None)
+    s.add_argument("--labels", default=None, help="per-face part label file for a single mesh")
+    s.add_argument("--up", default=None, choices=["x", "y", "z", "-x", "-y", "-z"])
+    s.set_defaults(func=cmd_import)
+
+    s = sub.add_parser("preprocess", help="points, contacts and part groups of one shape")
+    s.add_argument("shape")
+    s.add_argument("-o", "--output", required=True)
+    s.add_argument("--points", type=int, default=2048)
+    s.add_argument("--seed", type=int, default=0)
+    s.set_defaults(func=cmd_preprocess)
+
+    s = sub.add_parser("inspect", help="print a shape's part graph and bounds")
+    s.add_argument("shape")
+    s.set_defaults(func=cmd_inspect)
+
+    s = sub.add_parser("bench", help="benchmarks, printing JSON")
+    s.add_argument("what", choices=["preprocess"])
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.add_argument("--repeats", type=int, default=5)
+    s.set_defaults(func=cmd_bench)
+
+    s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
+    s.add_argument("what", choices=["contacts"])
+    s.add_argument("--data", default=None, help="folder of models (default: the IKEA real data)")
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_eval)
+    return p
+
+
+def main(argv=None) -> None:
+    """Entry point of the ``fame`` command."""
+    args = parser().parse_args(argv)
+    try:
+        args.func(args)
+    except FameError as exc:
+        print(f"fame: error: {exc}", file=sys.stderr)
+        sys.exit(1)

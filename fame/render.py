@@ -1,0 +1,622 @@
+"""Offscreen pictures of shapes: one shape, or a contact sheet of many.
+
+Parts are coloured by functionality label (:data:`LABEL_COLOURS`); unlabeled
+parts are light grey (:data:`UNLABELED_COLOUR`). Every picture uses the same
+camera: from the front-left and above (the front of an object faces -Y, +Z is
+up), parallel projection, fitted to the object with a margin, so that shapes
+can be compared at a glance.
+
+Geometry is drawn with pyvista/VTK through EGL (no display needed), at twice
+the final resolution and averaged down for smooth edges; captions, legends and
+the layout of a sheet are drawn with Pillow (a dependency of pyvista). One
+render window is made per picture or sheet and reused for every tile.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from .atomic import atomic_path
+from .errors import FameError
+from .shape import FORMAT, load_shape
+from .vocab import LABELS
+
+
+def _rgb(hex_colour: str) -> tuple:
+    """Return ``'#RRGGBB'`` as an RGB tuple in 0..1."""
+    return tuple(round(int(hex_colour[i:i + 2], 16) / 255, 4) for i in (1, 3, 5))
+
+
+#: Colour of each functionality label, RGB in 0..1. Mostly the Okabe-Ito
+#: palette, which stays distinct for the common kinds of colour blindness,
+#: completed with colours of Paul Tol's schemes.
+LABEL_COLOURS = {
+    "sitting": _rgb("#E69F00"),    # orange
+    "leaning": _rgb("#56B4E9"),    # sky blue
+    "lying": _rgb("#CC79A7"),      # reddish purple
+    "placement": _rgb("#009E73"),  # bluish green
+    "storage": _rgb("#0072B2"),    # blue
+    "grasping": _rgb("#D55E00"),   # vermillion
+    "rolling": _rgb("#F0E442"),    # yellow
+    "rocking": _rgb("#882255"),    # wine
+    "hanging": _rgb("#999933"),    # olive
+    "support": _rgb("#6F7F94"),    # slate
+}
+
+#: Colour of parts without a label.
+UNLABELED_COLOUR = _rgb("#CCCCCC")
+
+#: Camera azimuth in degrees, from -Y (the front) toward -X (the left).
+AZIMUTH = 35.0
+#: Camera elevation above the floor plane, in degrees.
+ELEVATION = 25.0
+#: Empty border around a fitted object, as a fraction of its projected size.
+MARGIN = 0.06
+
+_BACKGROUND = (255, 255, 255)
+_FLOOR = (236, 236, 236)
+_INK = (25, 25, 25)
+_MUTED = (85, 85, 85)
+_SUPERSAMPLE = 2
+
+
+# --------------------------------------------------------------------------- colours
+
+def label_colour(label) -> tuple:
+    """Return the RGB colour (0..1) of a label, or of ``None`` (unlabeled).
+
+    Raises
+    ------
+    FameError
+        If the label is not one of :data:`fame.vocab.LABELS`.
+    """
+    if label is None:
+        return UNLABELED_COLOUR
+    if label not in LABEL_COLOURS:
+        raise FameError(f"unknown label {label!r}; expected one of {', '.join(LABELS)} or null")
+    return LABEL_COLOURS[label]
+
+
+def labels_present(shapes) -> list:
+    """Return the labels used by the parts of ``shapes``.
+
+    In the order of :data:`fame.vocab.LABELS`, with ``None`` (unlabeled) last.
+    """
+    used = {p.label for s in shapes for p in s.parts}
+    return [lab for lab in LABELS if lab in used] + ([None] if None in used else [])
+
+
+def _face_colours(shape) -> np.ndarray:
+    """Return the ``(f, 3) uint8`` colour of every face of ``shape``."""
+    ids = np.array(shape.part_ids, dtype=np.int64)
+    table = np.array([label_colour(p.label) for p in shape.parts]) * 255
+    order = np.argsort(ids)
+    pos = np.searchsorted(ids[order], shape.face_part)
+    pos = np.clip(pos, 0, len(ids) - 1)
+    if not (ids[order][pos] == shape.face_part).all():
+        raise FameError(f"shape {shape.id}: faces carry part ids that the part graph does not list")
+    return np.round(table[order][pos]).astype(np.uint8)
+
+
+# --------------------------------------------------------------------------- camera
+
+def view_direction(azimuth: float = AZIMUTH, elevation: float = ELEVATION) -> np.ndarray:
+    """Return the unit vector from the object toward the camera.
+
+    Parameters
+    ----------
+    azimuth : float
+        Degrees from -Y (the front) toward -X (the object's left side).
+    elevation : float
+        Degrees above the floor.
+    """
+    az, el = math.radians(azimuth), math.radians(elevation)
+    return np.array([-math.sin(az) * math.cos(el), -math.cos(az) * math.cos(el), math.sin(el)])
+
+
+def fit_view(points, aspect: float, margin: float = MARGIN) -> dict:
+    """Fit the standard parallel-projection camera to a point set.
+
+    Parameters
+    ----------
+    points : (n, 3) float
+        Points that must be in view (the shape's vertices and its floor).
+    aspect : float
+        Width over height of the picture.
+    margin : float
+        Empty border, as a fraction of the projected size.
+
+    Returns
+    -------
+    dict
+        ``focal_point``, ``position``, ``up`` (3-tuples) and
+        ``parallel_scale`` (half the visible height).
+    """
+    pts = np.asarray(points, dtype=np.float64)
+    toward = view_direction()
+    right = np.cross(-toward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, -toward)
+    centre = 0.5 * (pts.min(0) + pts.max(0))
+    x, y = (pts - centre) @ right, (pts - centre) @ up
+    focal = centre + right * 0.5 * (x.min() + x.max()) + up * 0.5 * (y.min() + y.max())
+    half = max(0.5 * np.ptp(y), 0.5 * np.ptp(x) / aspect, 1e-6)
+    diag = max(float(np.linalg.norm(np.ptp(pts, axis=0))), 1e-3)
+    return {"focal_point": tuple(focal), "position": tuple(focal + toward * 4 * diag),
+            "up": tuple(up), "parallel_scale": half * (1 + 2 * margin)}
+
+
+# --------------------------------------------------------------------------- geometry
+
+def _pyvista():
+    """Import pyvista for offscreen EGL rendering and return the module."""
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    import pyvista
+
+    pyvista.OFF_SCREEN = True
+    return pyvista
+
+
+def _shape_mesh(pv, shape):
+    """Return the shape as :class:`pyvista.PolyData` with face colours ``rgb``."""
+    mesh = pv.PolyData.from_regular_faces(np.asarray(shape.vertices, dtype=np.float64),
+                                          np.asarray(shape.faces, dtype=np.int64))
+    mesh.cell_data["rgb"] = _face_colours(shape)
+    return mesh
+
+
+def _floor_corners(vertices) -> np.ndarray:
+    """Return the 4 corners of a floor rectangle a little larger than the footprint."""
+    lo, hi = vertices.min(0), vertices.max(0)
+    pad = 0.06 * max(hi[0] - lo[0], hi[1] - lo[1], 1e-3)
+    z = lo[2] - 1e-3 * max(float(np.linalg.norm(hi - lo)), 1e-3)
+    (x0, y0), (x1, y1) = lo[:2] - pad, hi[:2] + pad
+    return np.array([[x0, y0, z], [x1, y0, z], [x1, y1, z], [x0, y1, z]])
+
+
+def _floor_mesh(pv, corners):
+    """Return the floor rectangle as :class:`pyvista.PolyData`."""
+    return pv.PolyData(corners, faces=np.array([4, 0, 1, 2, 3]))
+
+
+class TileRenderer:
+    """One offscreen render window that draws shapes one after another.
+
+    Parameters
+    ----------
+    width, height : int
+        Size of the returned pictures in pixels.
+    supersample : int
+        The window is this many times larger; pictures are averaged down.
+    floor : bool
+        Draw a light floor rectangle under each shape.
+    """
+
+    def __init__(self, width: int, height: int, supersample: int = _SUPERSAMPLE,
+                 floor: bool = True):
+        pv = _pyvista()
+        self._pv = pv
+        self.width, self.height, self.supersample, self.floor = width, height, supersample, floor
+        try:
+            self._plotter = pv.Plotter(off_screen=True, lighting="light_kit",
+                                       window_size=(width * supersample, height * supersample))
+        except Exception as exc:  # VTK reports a missing EGL/OpenGL in many ways
+            raise FameError(f"cannot open an offscreen render window: {exc}") from None
+        self._plotter.set_background(_BACKGROUND)
+        self._plotter.enable_parallel_projection()
+        self._actors = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self) -> None:
+        """Release the render window."""
+        if self._plotter is not None:
+            self._plotter.close()
+            self._plotter = None
+
+    def _clear(self) -> None:
+        for actor in self._actors:
+            self._plotter.remove_actor(actor, render=False)
+        self._actors = []
+
+    def _add_shape(self, shape) -> None:
+        actor = self._plotter.add_mesh(
+            _shape_mesh(self._pv, shape), scalars="rgb", rgb=True, preference="cell",
+            smooth_shading=True, split_sharp_edges=True, ambient=0.15, diffuse=0.85,
+            specular=0.2, specular_power=20, show_scalar_bar=False, render=False)
+        self._actors.append(actor)
+
+    def _add_floor(self, corners) -> None:
+        actor = self._plotter.add_mesh(
+            _floor_mesh(self._pv, corners), color=_FLOOR, lighting=False,
+            show_scalar_bar=False, render=False)
+        self._actors.append(actor)
+
+    def _place_camera(self, points) -> None:
+        view = fit_view(points, self.width / self.height)
+        cam = self._plotter.camera
+        cam.focal_point, cam.position, cam.up = view["focal_point"], view["position"], view["up"]
+        cam.parallel_projection = True
+        cam.parallel_scale = view["parallel_scale"]
+        self._plotter.camera_set = True
+        self._plotter.renderer.ResetCameraClippingRange()
+
+    def render(self, shape) -> np.ndarray:
+        """Draw one shape with the standard camera.
+
+        Returns
+        -------
+        (height, width, 3) uint8
+            The picture.
+        """
+        if len(shape.vertices) == 0 or len(shape.faces) == 0:
+            raise FameError(f"shape {shape.id} has an empty mesh")
+        self._clear()
+        self._add_shape(shape)
+        points = np.asarray(shape.vertices, dtype=np.float64)
+        if self.floor:
+            corners = _floor_corners(points)
+            self._add_floor(corners)
+            points = np.concatenate([points, corners])
+        self._place_camera(points)
+        img = np.asarray(self._plotter.screenshot(None, return_img=True))[..., :3]
+        return _downsample(img, self.supersample, self.height, self.width)
+
+
+def _downsample(img: np.ndarray, factor: int, height: int, width: int) -> np.ndarray:
+    """Average ``factor x factor`` pixel blocks of ``img`` into a ``height x width`` picture."""
+    img = img[:height * factor, :width * factor].astype(np.float32)
+    img = img.reshape(height, factor, width, factor, 3).mean(axis=(1, 3))
+    return np.round(img).astype(np.uint8)
+
+
+# --------------------------------------------------------------------------- text
+
+def font_size(tile: int) -> int:
+    """Return the caption font size (pixels) for a tile or picture width."""
+    return int(min(20, max(11, round(tile * 0.04))))
+
+
+def _font(size: int):
+    """Return Pillow's built-in scalable font at ``size`` pixels."""
+    from PIL import ImageFont
+
+    try:
+        return ImageFont.load_default(size=size)
+    except (TypeError, OSError, ImportError):  # old Pillow or no FreeType
+        return ImageFont.load_default()
+
+
+def _line_height(font) -> int:
+    """Return the line spacing of ``font`` in pixels."""
+    top, bottom = font.getbbox("Ag|")[1::2]
+    return int(math.ceil((bottom - top) * 1.35)) + 1
+
+
+def _text_width(font, text: str) -> float:
+    return font.getlength(text)
+
+
+def fit_text(font, text: str, width: float, middle: bool = False) -> str:
+    """Shorten ``text`` with an ellipsis until it fits in ``width`` pixels.
+
+    Parameters
+    ----------
+    font : PIL.ImageFont.FreeTypeFont
+        The font it is drawn with.
+    text : str
+        The text.
+    width : float
+        Available width in pixels.
+    middle : bool
+        Cut in the middle (keeps both ends of an id) instead of at the end.
+    """
+    if _text_width(font, text) <= width:
+        return text
+    for keep in range(len(text) - 1, 0, -1):
+        if middle:
+            head = (keep + 1) // 2
+            short = text[:head] + "\u2026" + text[len(text) - (keep - head):]
+        else:
+            short = text[:keep] + "\u2026"
+        if _text_width(font, short) <= width:
+            return short
+    return "\u2026"
+
+
+def _draw_centred(draw, text: str, centre_x: float, top: float, font, fill) -> None:
+    draw.text((centre_x, top), text, font=font, fill=fill, anchor="ma")
+
+
+# --------------------------------------------------------------------------- legend
+
+def _legend_name(label) -> str:
+    return "unlabeled" if label is None else label
+
+
+def _legend_rows(labels, width: float, font) -> list:
+    """Split legend entries into rows that fit in ``width`` pixels.
+
+    Returns
+    -------
+    list of list of (label, float)
+        Each entry with its width (swatch, gap and text).
+    """
+    swatch = _line_height(font) * 0.7
+    gap = swatch * 1.6
+    rows, row, used = [], [], 0.0
+    for label in labels:
+        w = swatch * 1.4 + _text_width(font, _legend_name(label))
+        if row and used + gap + w > width:
+            rows.append(row)
+            row, used = [], 0.0
+        used += (gap if row else 0.0) + w
+        row.append((label, w))
+    if row:
+        rows.append(row)
+    return rows
+
+
+def legend_height(labels, width: float, font) -> int:
+    """Return the height in pixels of the legend strip for ``labels``."""
+    if not labels:
+        return 0
+    rows = _legend_rows(labels, width - 2 * _line_height(font), font)
+    return len(rows) * _line_height(font) + _line_height(font) // 2
+
+
+def _draw_legend(draw, labels, left: float, top: float, width: float, font) -> None:
+    """Draw the legend, centred in a strip of ``width`` starting at ``(left, top)``."""
+    lh = _line_height(font)
+    swatch = lh * 0.7
+    gap = swatch * 1.6
+    for r, row in enumerate(_legend_rows(labels, width - 2 * lh, font)):
+        total = sum(w for _, w in row) + gap * (len(row) - 1)
+        x = left + (width - total) / 2
+        y = top + lh // 4 + r * lh
+        mid = y + lh / 2
+        for label, w in row:
+            colour = tuple(int(round(c * 255)) for c in label_colour(label))
+            box = [x, mid - swatch / 2, x + swatch, mid + swatch / 2]
+            draw.rectangle(box, fill=colour, outline=_MUTED)
+            draw.text((x + swatch * 1.4, mid), _legend_name(label), font=font, fill=_INK,
+                      anchor="lm")
+            x += w + gap
+
+
+# --------------------------------------------------------------------------- layout
+
+def sheet_grid(count: int, columns: int | None = None) -> tuple:
+    """Return ``(rows, columns)`` of a contact sheet of ``count`` tiles.
+
+    ``columns`` defaults to ``ceil(sqrt(1.5 * count))`` (a landscape sheet),
+    never more than ``count``.
+    """
+    if count < 1:
+        raise FameError("no shapes to draw")
+    if columns is None:
+        columns = math.ceil(math.sqrt(1.5 * count))
+    if int(columns) < 1:
+        raise FameError(f"columns must be at least 1, got {columns}")
+    columns = min(int(columns), count)
+    return math.ceil(count / columns), columns
+
+
+def _caption_lines(shape, caption) -> list:
+    lines = [shape.id]
+    if caption is not None and str(caption) != "":
+        lines.append(str(caption))
+    return lines
+
+
+def _caption_height(fonts, lines: int = 2) -> int:
+    """Height of the caption block under a tile: an id line and ``lines - 1`` more."""
+    id_font, small = fonts
+    return _line_height(id_font) + (lines - 1) * _line_height(small) + 4
+
+
+def _draw_caption(draw, lines, left: float, top: float, width: float, fonts) -> None:
+    """Draw the id (and extra lines) centred under a tile."""
+    id_font, small = fonts
+    pad = 4
+    text = fit_text(id_font, lines[0], width - 2 * pad, middle=True)
+    _draw_centred(draw, text, left + width / 2, top + 1, id_font, _INK)
+    y = top + 1 + _line_height(id_font)
+    for extra in lines[1:]:
+        _draw_centred(draw, fit_text(small, extra, width - 2 * pad), left + width / 2, y,
+                      small, _MUTED)
+        y += _line_height(small)
+
+
+def _save_png(image, png) -> None:
+    """Write a Pillow image as PNG, atomically."""
+    with atomic_path(png) as tmp:
+        image.save(tmp, format="PNG", optimize=False)
+
+
+# --------------------------------------------------------------------------- public
+
+def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
+    """Draw one shape, parts coloured by label, into a ``size x size`` PNG.
+
+    Parameters
+    ----------
+    shape : fame.shape.Shape
+        The shape.
+    png : str or os.PathLike
+        Output file, written atomically.
+    size : int
+        Width and height of the picture in pixels.
+    title : str, optional
+        Text under the picture; the shape id by default.
+
+    Raises
+    ------
+    FameError
+        If the shape has no mesh, a part has an unknown label or rendering fails.
+    """
+    from PIL import Image, ImageDraw
+
+    size = int(size)
+    if size < 64:
+        raise FameError(f"size must be at least 64 pixels, got {size}")
+    font = _font(font_size(size))
+    labels = labels_present([shape])
+    band = _line_height(font) + legend_height(labels, size, font) + 6
+    with TileRenderer(size, size - band) as tiles:
+        view = tiles.render(shape)
+    image = Image.new("RGB", (size, size), _BACKGROUND)
+    image.paste(Image.fromarray(view), (0, 0))
+    draw = ImageDraw.Draw(image)
+    text = fit_text(font, title if title is not None else shape.id, size - 16, middle=True)
+    _draw_centred(draw, text, size / 2, size - band + 2, font, _INK)
+    _draw_legend(draw, labels, 0, size - band + 2 + _line_height(font), size, font)
+    _save_png(image, png)
+
+
+def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
+                 title: str | None = None, captions=None) -> None:
+    """Draw many shapes as a grid contact sheet with one legend.
+
+    Every tile is ``tile x tile`` pixels: the shape, fitted to the tile with the
+    standard camera, and its id (plus ``captions[i]``) underneath. The legend of
+    every label present is a strip at the bottom; ``title`` a band at the top.
+    The sheet is ``columns * tile`` pixels wide and ``rows * tile`` plus the
+    bands high.
+
+    Parameters
+    ----------
+    shapes : list of fame.shape.Shape
+        The shapes, drawn row by row.
+    png : str or os.PathLike
+        Output file, written atomically.
+    columns : int, optional
+        Tiles per row; by default :func:`sheet_grid` chooses.
+    tile : int
+        Tile size in pixels.
+    title : str, optional
+        Title above the grid.
+    captions : list of str, optional
+        One extra line per shape (``None`` or ``""`` for none), e.g. scores.
+
+    Raises
+    ------
+    FameError
+        If there are no shapes, ``captions`` does not match ``shapes``, or
+        rendering fails.
+    """
+    from PIL import Image, ImageDraw
+
+    shapes = list(shapes)
+    rows, cols = sheet_grid(len(shapes), columns)
+    captions = _check_captions(captions, len(shapes))
+    tile = int(tile)
+    if tile < 64:
+        raise FameError(f"tile must be at least 64 pixels, got {tile}")
+    fonts = (_font(font_size(tile)), _font(max(10, font_size(tile) - 1)))
+    has_extra = any(c is not None and str(c) != "" for c in captions)
+    caption_h = _caption_height(fonts, 2 if has_extra else 1)
+    title_font = _font(round(font_size(tile) * 1.5))
+    title_h = _line_height(title_font) + 8 if title else 0
+    labels = labels_present(shapes)
+    legend_h = legend_height(labels, cols * tile, fonts[0]) + 4
+    image = Image.new("RGB", (cols * tile, title_h + rows * tile + legend_h), _BACKGROUND)
+    with TileRenderer(tile, tile - caption_h) as tiles:
+        for i, shape in enumerate(shapes):
+            r, c = divmod(i, cols)
+            image.paste(Image.fromarray(tiles.render(shape)), (c * tile, title_h + r * tile))
+    draw = ImageDraw.Draw(image)
+    if title:
+        _draw_centred(draw, fit_text(title_font, title, cols * tile - 16), cols * tile / 2, 5,
+                      title_font, _INK)
+    for i, shape in enumerate(shapes):
+        r, c = divmod(i, cols)
+        _draw_caption(draw, _caption_lines(shape, captions[i]), c * tile,
+                      title_h + r * tile + tile - caption_h, tile, fonts)
+    _draw_grid_lines(draw, rows, cols, tile, title_h, len(shapes))
+    _draw_legend(draw, labels, 0, title_h + rows * tile + 2, cols * tile, fonts[0])
+    _save_png(image, png)
+
+
+def _check_captions(captions, count: int) -> list:
+    if captions is None:
+        return [None] * count
+    captions = list(captions)
+    if len(captions) != count:
+        raise FameError(f"{len(captions)} captions for {count} shapes")
+    return captions
+
+
+def _draw_grid_lines(draw, rows: int, cols: int, tile: int, top: int, count: int) -> None:
+    """Separate the tiles with thin light lines."""
+    colour = (222, 222, 222)
+    for r in range(rows):
+        for c in range(cols):
+            if r * cols + c >= count:
+                continue
+            x0, y0 = c * tile, top + r * tile
+            if c > 0:
+                draw.line([(x0, y0 + 6), (x0, y0 + tile - 6)], fill=colour)
+            if r > 0:
+                draw.line([(x0 + 6, y0), (x0 + tile - 6, y0)], fill=colour)
+
+
+def is_shape_file(path) -> bool:
+    """Return whether a JSON file is a part graph (``"format": "fame-shape/1"``).
+
+    Raises
+    ------
+    FameError
+        If the file is not readable JSON.
+    """
+    try:
+        data = json.loads(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise FameError(f"cannot read JSON: {exc}", path) from None
+    return isinstance(data, dict) and data.get("format") == FORMAT
+
+
+def sheet_from_dir(directory, png, pattern: str = "*.json", **kw) -> list:
+    """Draw every shape of a folder as a contact sheet.
+
+    Parameters
+    ----------
+    directory : str or os.PathLike
+        Folder of ``ID.json`` + ``ID.ply`` shapes. Files matching ``pattern``
+        that are not part graphs (``*.contacts.json``, ``*.groups.json``, ...)
+        are skipped.
+    png : str or os.PathLike
+        Output file.
+    pattern : str
+        Glob pattern of the part-graph files, sorted by file name.
+    **kw
+        Passed to :func:`render_sheet`.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The part-graph files drawn, in sheet order.
+
+    Raises
+    ------
+    FameError
+        If the folder does not exist or holds no shapes, or a shape is broken.
+    """
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise FameError("not a folder", directory)
+    files = [p for p in sorted(directory.glob(pattern), key=lambda p: p.name)
+             if p.is_file() and is_shape_file(p)]
+    if not files:
+        raise FameError(f"no shapes (files {pattern} with \"format\": \"{FORMAT}\")", directory)
+    render_sheet([load_shape(p) for p in files], png, **kw)
+    return files

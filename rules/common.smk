@@ -1,0 +1,38 @@
+# Helpers shared by the rules: shape ids, target lists.
+from pathlib import Path
+
+
+PARENT_IDS = sorted(p.stem for p in Path(config["parents"]).glob("*.json"))
+INPUTS = {entry["id"]: entry for entry in config["inputs"]}
+SHAPE_IDS = PARENT_IDS + sorted(INPUTS)
+
+overlap = set(PARENT_IDS) & set(INPUTS)
+if overlap:
+    raise ValueError(f"config.yaml [inputs]: ids {sorted(overlap)} are also parents in {config['parents']}")
+
+
+wildcard_constraints:
+    id="[A-Za-z0-9_-]+",
+    kind="[a-z_]+",
+
+
+def alternatives(ids):
+    """A regex matching exactly the given ids (or nothing)."""
+    return "|".join(ids) if ids else "(?!x)x"
+
+
+def library_targets():
+    """The library and its preprocessing, per configured kind."""
+    kinds = config["library"]["kinds"]
+    return expand("results/library/{kind}", kind=kinds) + expand(
+        "results/preprocess/library/{kind}", kind=kinds
+    )
+
+
+def shape_targets():
+    """Points, contacts and groups of every parent and imported shape."""
+    return expand(
+        "results/shapes/{id}.{artefact}",
+        id=SHAPE_IDS,
+        artefact=["points.ply", "contacts.json", "groups.json"],
+    )

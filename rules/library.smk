@@ -1,0 +1,15 @@
+# The procedural furniture library: one job per kind writes all its shapes.
+
+
+rule library:
+    output:
+        directory("results/library/{kind}"),
+    params:
+        count=config["library"]["count"],
+        seed=config["library"]["seed"],
+    log:
+        "logs/library/{kind}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/library.py"

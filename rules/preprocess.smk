@@ -1,0 +1,92 @@
+# Preprocessing (seed 3.1.2-3.1.4): parents and imports per shape, the library in batches.
+
+
+rule parent:
+    input:
+        shape="{parents}/{{id}}.json".format(parents=config["parents"]),
+        mesh="{parents}/{{id}}.ply".format(parents=config["parents"]),
+    output:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+    wildcard_constraints:
+        id=alternatives(PARENT_IDS),
+    log:
+        "logs/parent/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/parent.py"
+
+
+rule import_shape:
+    input:
+        lambda wc: INPUTS[wc.id]["path"],
+    output:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+    wildcard_constraints:
+        id=alternatives(sorted(INPUTS)),
+    params:
+        entry=lambda wc: INPUTS[wc.id],
+    log:
+        "logs/import/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/import_shape.py"
+
+
+rule sample:
+    input:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+    output:
+        "results/shapes/{id}.points.ply",
+    log:
+        "logs/sample/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/sample.py"
+
+
+rule contacts:
+    input:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+    output:
+        "results/shapes/{id}.contacts.json",
+    log:
+        "logs/contacts/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/contacts.py"
+
+
+rule groups:
+    input:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+        contacts="results/shapes/{id}.contacts.json",
+    output:
+        "results/shapes/{id}.groups.json",
+    log:
+        "logs/groups/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/groups.py"
+
+
+rule preprocess_library:
+    input:
+        "results/library/{kind}",
+    output:
+        directory("results/preprocess/library/{kind}"),
+    log:
+        "logs/preprocess_library/{kind}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/preprocess_library.py"

@@ -1,0 +1,101 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: FAME workflow configuration (config.yaml).
+type: object
+additionalProperties: false
+required: [seed, library, parents, inputs, preprocess]
+properties:
+  seed:
+    type: integer
+    minimum: 0
+    description: Seed of every random choice of the run (sampling, contacts); same seed and inputs give the same artefacts.
+  library:
+    type: object
+    description: The procedural furniture library (training shapes and parents).
+    additionalProperties: false
+    required: [kinds, count, seed]
+    properties:
+      kinds:
+        type: array
+        uniqueItems: true
+        minItems: 1
+        items:
+          enum: [chair, stool, bench, sofa, bed, crib, table, desk, tv_bench, shelf, cabinet,
+                 basket, cart, stroller, coat_stand, rocking_horse]
+        description: Categories (and uncategorised kinds such as rocking_horse) to generate.
+      count:
+        type: integer
+        minimum: 1
+        maximum: 10000
+        description: Shapes generated per kind, ids KIND_0000 to KIND_{count-1}.
+      seed:
+        type: integer
+        minimum: 0
+        description: Library seed; with the kind and index it fixes each shape.
+  parents:
+    type: string
+    description: Folder of parent shapes in FAME's format (ID.json + ID.ply); copied, validated, into results/shapes/.
+  inputs:
+    type: array
+    description: Real segmented shapes to import into results/shapes/ (the segment stage).
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, path]
+      properties:
+        id:
+          type: string
+          pattern: "^[A-Za-z0-9_.-]+$"
+          description: Id of the imported shape (its file name under results/shapes/).
+        path:
+          type: string
+          description: A folder of part meshes (+ optional manifest.json) or one segmented mesh file.
+        category:
+          type: string
+          description: Category to assign, overriding the manifest's category word.
+        up_axis:
+          enum: [x, y, z, -x, -y, -z]
+          description: The source's up axis (default the manifest's, else z).
+        labels:
+          type: string
+          description: Per-face part-label file for a single mesh (one integer per face).
+  preprocess:
+    type: object
+    description: Point sampling, contact detection and part groups (seed 3.1.2-3.1.4).
+    additionalProperties: false
+    properties:
+      points:
+        type: integer
+        minimum: 16
+        default: 2048
+        description: Area-uniform analysis points per shape.
+      min_points_per_part:
+        type: integer
+        minimum: 1
+        default: 16
+        description: Least analysis points on every part (the total grows if parts x this exceeds points).
+      contact_threshold:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.2
+        default: 0.01
+        description: Boundary-point threshold as a fraction of the shape's bounding-box diagonal (thesis 1%).
+      contact_spread:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.05
+        description: Extent of a boundary region (fraction of the diagonal) above which it counts as spread in a direction; decides 4 / 2 / 1 contact points.
+      contact_samples:
+        type: integer
+        minimum: 1000
+        default: 20000
+        description: Dense sample size used to detect contacts.
+      group_max_added:
+        type: integer
+        minimum: 0
+        default: 4
+        description: Most parts added to a base group when growing part groups.
+      group_max_per_base:
+        type: integer
+        minimum: 1
+        default: 12
+        description: Most part groups grown from one base group (the base included).

@@ -1,0 +1,15 @@
+"""Snakemake adapter: area-uniform analysis points of one shape."""
+from fame.workflow import preprocess_params, run
+
+
+def job(smk, log):
+    from fame.preprocess import sample
+    from fame.sampling import save_points
+    from fame.shape import load_shape
+
+    cloud = sample(load_shape(smk.input.shape), preprocess_params(smk))
+    save_points(cloud, smk.output[0])
+    log(f"{len(cloud)} points")
+
+
+run(snakemake, job)  # noqa: F821

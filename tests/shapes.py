@@ -1,0 +1,27 @@
+"""Small hand-built shapes for the tests."""
+
+from __future__ import annotations
+
+from fame.library.primitives import box, cylinder
+from fame.shape import Part, Shape
+
+
+def simple_chair(shape_id="simple_chair"):
+    """A six-part chair: seat, back, four legs (symmetric), all touching."""
+    parts = [Part(0, "seat", "sitting"), Part(1, "back", "leaning")]
+    meshes = [box([-0.22, -0.22, 0.42], [0.22, 0.22, 0.46]),
+              box([-0.22, 0.19, 0.46], [0.22, 0.22, 0.9])]
+    for i, (x, y) in enumerate([(-0.19, -0.19), (0.19, -0.19), (-0.19, 0.19), (0.19, 0.19)]):
+        parts.append(Part(2 + i, "leg", "support", "legs"))
+        meshes.append(cylinder([x, y, 0], [x, y, 0.42], 0.02))
+    return Shape.from_part_meshes(shape_id, ["chair"], parts, meshes)
+
+
+def simple_table(shape_id="simple_table"):
+    """A five-part table: a top on four legs."""
+    parts = [Part(0, "top", "placement")]
+    meshes = [box([-0.6, -0.4, 0.72], [0.6, 0.4, 0.75])]
+    for i, (x, y) in enumerate([(-0.55, -0.35), (0.55, -0.35), (-0.55, 0.35), (0.55, 0.35)]):
+        parts.append(Part(1 + i, "leg", "support", "legs"))
+        meshes.append(box([x - 0.025, y - 0.025, 0], [x + 0.025, y + 0.025, 0.72]))
+    return Shape.from_part_meshes(shape_id, ["table"], parts, meshes)
