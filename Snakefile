@@ -3,12 +3,17 @@
 # schemas/config.schema.yaml.
 from snakemake.utils import min_version, validate
 
+from fame.schemas import validate as check
+
 min_version("9.0")
 
 
 configfile: "config.yaml"
 
 
+# One clear line for a bad config (file, field, expectation), then Snakemake's
+# own validation, which also fills in the schema's defaults.
+check(config, "config", "config.yaml")
 validate(config, "schemas/config.schema.yaml")
 
 

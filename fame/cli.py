@@ -29,10 +29,11 @@ def cmd_render(args):
 
 
 def cmd_sheet(args):
-    from .render import sheet_from_dir
+    from .render import sheet_from_paths
 
-    sheet_from_dir(args.directory, args.output, columns=args.columns, tile=args.tile,
-                   title=args.title)
+    files = sheet_from_paths(args.paths, args.output, per_folder=args.per_folder,
+                             columns=args.columns, tile=args.tile, title=args.title)
+    print(f"drew {len(files)} shapes into {args.output}", file=sys.stderr)
 
 
 def cmd_import(args):
@@ -111,8 +112,9 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--size", type=int, default=800)
     s.set_defaults(func=cmd_render)
 
-    s = sub.add_parser("sheet", help="contact sheet of all shapes in a folder")
-    s.add_argument("directory")
+    s = sub.add_parser("sheet", help="contact sheet of the shapes in folders or files")
+    s.add_argument("paths", nargs="+", help="folders of shapes and/or ID.json files")
+    s.add_argument("--per-folder", type=int, default=None, help="first N shapes of each folder")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--columns", type=int, default=None)
     s.add_argument("--tile", type=int, default=300)

@@ -44,7 +44,7 @@ LABEL_COLOURS = {
     "grasping": _rgb("#D55E00"),   # vermillion
     "rolling": _rgb("#F0E442"),    # yellow
     "rocking": _rgb("#882255"),    # wine
-    "hanging": _rgb("#999933"),    # olive
+    "hanging": _rgb("#8A63C9"),    # violet
     "support": _rgb("#6F7F94"),    # slate
 }
 
@@ -163,10 +163,17 @@ def _pyvista():
 
 
 def _shape_mesh(pv, shape):
-    """Return the shape as :class:`pyvista.PolyData` with face colours ``rgb``."""
+    """Return the shape as :class:`pyvista.PolyData` ready for smooth shading.
+
+    Point normals are split at sharp edges (boxes stay crisp, cylinders round);
+    the face colours are the cell array ``rgb``.
+    """
     mesh = pv.PolyData.from_regular_faces(np.asarray(shape.vertices, dtype=np.float64),
                                           np.asarray(shape.faces, dtype=np.int64))
     mesh.cell_data["rgb"] = _face_colours(shape)
+    mesh = mesh.compute_normals(cell_normals=False, point_normals=True, split_vertices=True,
+                                feature_angle=30.0, auto_orient_normals=False)
+    mesh.set_active_scalars("rgb", preference="cell")
     return mesh
 
 
@@ -197,19 +204,34 @@ class TileRenderer:
         Draw a light floor rectangle under each shape.
     """
 
+    #: Surface material of the shapes (pyvista ``add_mesh`` keywords).
+    material = {"ambient": 0.25, "diffuse": 0.75, "specular": 0.12, "specular_power": 20}
+
     def __init__(self, width: int, height: int, supersample: int = _SUPERSAMPLE,
                  floor: bool = True):
         pv = _pyvista()
         self._pv = pv
         self.width, self.height, self.supersample, self.floor = width, height, supersample, floor
         try:
-            self._plotter = pv.Plotter(off_screen=True, lighting="light_kit",
+            self._plotter = pv.Plotter(off_screen=True, lighting="none",
                                        window_size=(width * supersample, height * supersample))
         except Exception as exc:  # VTK reports a missing EGL/OpenGL in many ways
             raise FameError(f"cannot open an offscreen render window: {exc}") from None
+        self._add_lights()
         self._plotter.set_background(_BACKGROUND)
         self._plotter.enable_parallel_projection()
         self._actors = []
+
+    def _add_lights(self) -> None:
+        """A headlight and a key light from above the front-left.
+
+        Balanced so that top faces show their label colour at full brightness,
+        front faces a little darker and left faces darker still.
+        """
+        pv = self._pv
+        self._plotter.add_light(pv.Light(light_type="headlight", intensity=0.7))
+        self._plotter.add_light(pv.Light(position=(-0.3, -0.5, 1.0), focal_point=(0, 0, 0),
+                                         light_type="scene light", intensity=0.82))
 
     def __enter__(self):
         return self
@@ -231,8 +253,8 @@ class TileRenderer:
     def _add_shape(self, shape) -> None:
         actor = self._plotter.add_mesh(
             _shape_mesh(self._pv, shape), scalars="rgb", rgb=True, preference="cell",
-            smooth_shading=True, split_sharp_edges=True, ambient=0.15, diffuse=0.85,
-            specular=0.2, specular_power=20, show_scalar_bar=False, render=False)
+            show_scalar_bar=False, render=False, **self.material)
+        actor.prop.interpolation = "phong"  # uses the split point normals
         self._actors.append(actor)
 
     def _add_floor(self, corners) -> None:
@@ -262,12 +284,13 @@ class TileRenderer:
             raise FameError(f"shape {shape.id} has an empty mesh")
         self._clear()
         self._add_shape(shape)
-        points = np.asarray(shape.vertices, dtype=np.float64)
+        points = np.asarray(shape.vertices, dtype=np.float64)[np.unique(shape.faces)]
         if self.floor:
             corners = _floor_corners(points)
             self._add_floor(corners)
             points = np.concatenate([points, corners])
         self._place_camera(points)
+        self._plotter.render()  # pyvista renders by itself only for the first screenshot
         img = np.asarray(self._plotter.screenshot(None, return_img=True))[..., :3]
         return _downsample(img, self.supersample, self.height, self.width)
 
@@ -281,9 +304,9 @@ def _downsample(img: np.ndarray, factor: int, height: int, width: int) -> np.nda
 
 # --------------------------------------------------------------------------- text
 
-def font_size(tile: int) -> int:
-    """Return the caption font size (pixels) for a tile or picture width."""
-    return int(min(20, max(11, round(tile * 0.04))))
+def _font_size(width: int) -> int:
+    """Return the caption font size (pixels) for a tile or picture ``width``."""
+    return int(min(20, max(11, round(width * 0.04))))
 
 
 def _font(size: int):
@@ -302,11 +325,7 @@ def _line_height(font) -> int:
     return int(math.ceil((bottom - top) * 1.35)) + 1
 
 
-def _text_width(font, text: str) -> float:
-    return font.getlength(text)
-
-
-def fit_text(font, text: str, width: float, middle: bool = False) -> str:
+def _fit_text(font, text: str, width: float, middle: bool = False) -> str:
     """Shorten ``text`` with an ellipsis until it fits in ``width`` pixels.
 
     Parameters
@@ -320,7 +339,7 @@ def fit_text(font, text: str, width: float, middle: bool = False) -> str:
     middle : bool
         Cut in the middle (keeps both ends of an id) instead of at the end.
     """
-    if _text_width(font, text) <= width:
+    if font.getlength(text) <= width:
         return text
     for keep in range(len(text) - 1, 0, -1):
         if middle:
@@ -328,12 +347,13 @@ def fit_text(font, text: str, width: float, middle: bool = False) -> str:
             short = text[:head] + "\u2026" + text[len(text) - (keep - head):]
         else:
             short = text[:keep] + "\u2026"
-        if _text_width(font, short) <= width:
+        if font.getlength(short) <= width:
             return short
     return "\u2026"
 
 
 def _draw_centred(draw, text: str, centre_x: float, top: float, font, fill) -> None:
+    """Draw one line of text horizontally centred on ``centre_x``, its top at ``top``."""
     draw.text((centre_x, top), text, font=font, fill=fill, anchor="ma")
 
 
@@ -355,7 +375,7 @@ def _legend_rows(labels, width: float, font) -> list:
     gap = swatch * 1.6
     rows, row, used = [], [], 0.0
     for label in labels:
-        w = swatch * 1.4 + _text_width(font, _legend_name(label))
+        w = swatch * 1.4 + font.getlength(_legend_name(label))
         if row and used + gap + w > width:
             rows.append(row)
             row, used = [], 0.0
@@ -366,7 +386,7 @@ def _legend_rows(labels, width: float, font) -> list:
     return rows
 
 
-def legend_height(labels, width: float, font) -> int:
+def _legend_height(labels, width: float, font) -> int:
     """Return the height in pixels of the legend strip for ``labels``."""
     if not labels:
         return 0
@@ -375,19 +395,18 @@ def legend_height(labels, width: float, font) -> int:
 
 
 def _draw_legend(draw, labels, left: float, top: float, width: float, font) -> None:
-    """Draw the legend, centred in a strip of ``width`` starting at ``(left, top)``."""
+    """Draw the legend centred in a strip of ``width`` pixels starting at ``(left, top)``."""
     lh = _line_height(font)
     swatch = lh * 0.7
     gap = swatch * 1.6
     for r, row in enumerate(_legend_rows(labels, width - 2 * lh, font)):
         total = sum(w for _, w in row) + gap * (len(row) - 1)
         x = left + (width - total) / 2
-        y = top + lh // 4 + r * lh
-        mid = y + lh / 2
+        mid = top + lh // 4 + r * lh + lh / 2
         for label, w in row:
             colour = tuple(int(round(c * 255)) for c in label_colour(label))
-            box = [x, mid - swatch / 2, x + swatch, mid + swatch / 2]
-            draw.rectangle(box, fill=colour, outline=_MUTED)
+            draw.rectangle([x, mid - swatch / 2, x + swatch, mid + swatch / 2], fill=colour,
+                           outline=_MUTED)
             draw.text((x + swatch * 1.4, mid), _legend_name(label), font=font, fill=_INK,
                       anchor="lm")
             x += w + gap
@@ -400,6 +419,11 @@ def sheet_grid(count: int, columns: int | None = None) -> tuple:
 
     ``columns`` defaults to ``ceil(sqrt(1.5 * count))`` (a landscape sheet),
     never more than ``count``.
+
+    Raises
+    ------
+    FameError
+        If ``count`` or ``columns`` is below 1.
     """
     if count < 1:
         raise FameError("no shapes to draw")
@@ -411,42 +435,94 @@ def sheet_grid(count: int, columns: int | None = None) -> tuple:
     return math.ceil(count / columns), columns
 
 
-def _caption_lines(shape, caption) -> list:
-    lines = [shape.id]
-    if caption is not None and str(caption) != "":
-        lines.append(str(caption))
-    return lines
+def _has_text(caption) -> bool:
+    return caption is not None and str(caption) != ""
 
 
-def _caption_height(fonts, lines: int = 2) -> int:
-    """Height of the caption block under a tile: an id line and ``lines - 1`` more."""
-    id_font, small = fonts
-    return _line_height(id_font) + (lines - 1) * _line_height(small) + 4
+def _check_captions(captions, count: int) -> list:
+    """Return one caption (or ``None``) per shape."""
+    if captions is None:
+        return [None] * count
+    captions = list(captions)
+    if len(captions) != count:
+        raise FameError(f"{len(captions)} captions for {count} shapes")
+    return captions
+
+
+def _check_pixels(value, name: str) -> int:
+    value = int(value)
+    if value < 96:
+        raise FameError(f"{name} must be at least 96 pixels, got {value}")
+    return value
+
+
+def _sheet_layout(shapes, columns, tile, title, captions) -> dict:
+    """Compute the geometry of a contact sheet (see :func:`render_sheet`)."""
+    rows, cols = sheet_grid(len(shapes), columns)
+    tile = _check_pixels(tile, "tile")
+    captions = _check_captions(captions, len(shapes))
+    fonts = (_font(_font_size(tile)), _font(max(10, _font_size(tile) - 1)))
+    title_font = _font(round(_font_size(tile) * 1.5))
+    caption_h = _line_height(fonts[0]) + 4
+    if any(_has_text(c) for c in captions):
+        caption_h += _line_height(fonts[1])
+    labels = labels_present(shapes)
+    title_h = _line_height(title_font) + 8 if title else 0
+    legend_h = _legend_height(labels, cols * tile, fonts[0]) + 4
+    return {"rows": rows, "cols": cols, "tile": tile, "captions": captions, "fonts": fonts,
+            "title_font": title_font, "labels": labels, "caption_h": caption_h,
+            "title_h": title_h, "legend_h": legend_h,
+            "size": (cols * tile, title_h + rows * tile + legend_h)}
+
+
+def sheet_size(shapes, columns: int | None = None, tile: int = 300, title: str | None = None,
+               captions=None) -> tuple:
+    """Return the ``(width, height)`` in pixels of the sheet :func:`render_sheet` draws.
+
+    The width is ``columns * tile``; the height ``rows * tile`` plus the title
+    band (if any) and the legend strip.
+    """
+    return _sheet_layout(list(shapes), columns, tile, title, captions)["size"]
 
 
 def _draw_caption(draw, lines, left: float, top: float, width: float, fonts) -> None:
     """Draw the id (and extra lines) centred under a tile."""
     id_font, small = fonts
-    pad = 4
-    text = fit_text(id_font, lines[0], width - 2 * pad, middle=True)
-    _draw_centred(draw, text, left + width / 2, top + 1, id_font, _INK)
+    room = width - 12
+    _draw_centred(draw, _fit_text(id_font, lines[0], room, middle=True), left + width / 2,
+                  top + 1, id_font, _INK)
     y = top + 1 + _line_height(id_font)
     for extra in lines[1:]:
-        _draw_centred(draw, fit_text(small, extra, width - 2 * pad), left + width / 2, y,
-                      small, _MUTED)
+        _draw_centred(draw, _fit_text(small, extra, room), left + width / 2, y, small, _MUTED)
         y += _line_height(small)
+
+
+def _draw_grid_lines(draw, layout: dict, count: int) -> None:
+    """Separate the tiles with thin light lines."""
+    tile, cols, top = layout["tile"], layout["cols"], layout["title_h"]
+    colour = (222, 222, 222)
+    for i in range(count):
+        r, c = divmod(i, cols)
+        x0, y0 = c * tile, top + r * tile
+        if c > 0:
+            draw.line([(x0, y0 + 6), (x0, y0 + tile - 6)], fill=colour)
+        if r > 0:
+            draw.line([(x0 + 6, y0), (x0 + tile - 6, y0)], fill=colour)
 
 
 def _save_png(image, png) -> None:
     """Write a Pillow image as PNG, atomically."""
     with atomic_path(png) as tmp:
-        image.save(tmp, format="PNG", optimize=False)
+        image.save(tmp, format="PNG")
 
 
 # --------------------------------------------------------------------------- public
 
 def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
     """Draw one shape, parts coloured by label, into a ``size x size`` PNG.
+
+    Under the picture: the shape id (or ``title``) and a legend of the labels
+    present.
 
     Parameters
     ----------
@@ -455,7 +531,7 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
     png : str or os.PathLike
         Output file, written atomically.
     size : int
-        Width and height of the picture in pixels.
+        Width and height of the picture in pixels (at least 96).
     title : str, optional
         Text under the picture; the shape id by default.
 
@@ -466,18 +542,16 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
     """
     from PIL import Image, ImageDraw
 
-    size = int(size)
-    if size < 64:
-        raise FameError(f"size must be at least 64 pixels, got {size}")
-    font = _font(font_size(size))
+    size = _check_pixels(size, "size")
+    font = _font(_font_size(size))
     labels = labels_present([shape])
-    band = _line_height(font) + legend_height(labels, size, font) + 6
+    band = min(_line_height(font) + _legend_height(labels, size, font) + 6, size // 2)
     with TileRenderer(size, size - band) as tiles:
         view = tiles.render(shape)
     image = Image.new("RGB", (size, size), _BACKGROUND)
     image.paste(Image.fromarray(view), (0, 0))
     draw = ImageDraw.Draw(image)
-    text = fit_text(font, title if title is not None else shape.id, size - 16, middle=True)
+    text = _fit_text(font, shape.id if title is None else title, size - 16, middle=True)
     _draw_centred(draw, text, size / 2, size - band + 2, font, _INK)
     _draw_legend(draw, labels, 0, size - band + 2 + _line_height(font), size, font)
     _save_png(image, png)
@@ -489,9 +563,8 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
 
     Every tile is ``tile x tile`` pixels: the shape, fitted to the tile with the
     standard camera, and its id (plus ``captions[i]``) underneath. The legend of
-    every label present is a strip at the bottom; ``title`` a band at the top.
-    The sheet is ``columns * tile`` pixels wide and ``rows * tile`` plus the
-    bands high.
+    every label present is a strip at the bottom, ``title`` a band at the top
+    (:func:`sheet_size` gives the size). One render window draws every tile.
 
     Parameters
     ----------
@@ -502,7 +575,7 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     columns : int, optional
         Tiles per row; by default :func:`sheet_grid` chooses.
     tile : int
-        Tile size in pixels.
+        Tile size in pixels (at least 96).
     title : str, optional
         Title above the grid.
     captions : list of str, optional
@@ -517,57 +590,26 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     from PIL import Image, ImageDraw
 
     shapes = list(shapes)
-    rows, cols = sheet_grid(len(shapes), columns)
-    captions = _check_captions(captions, len(shapes))
-    tile = int(tile)
-    if tile < 64:
-        raise FameError(f"tile must be at least 64 pixels, got {tile}")
-    fonts = (_font(font_size(tile)), _font(max(10, font_size(tile) - 1)))
-    has_extra = any(c is not None and str(c) != "" for c in captions)
-    caption_h = _caption_height(fonts, 2 if has_extra else 1)
-    title_font = _font(round(font_size(tile) * 1.5))
-    title_h = _line_height(title_font) + 8 if title else 0
-    labels = labels_present(shapes)
-    legend_h = legend_height(labels, cols * tile, fonts[0]) + 4
-    image = Image.new("RGB", (cols * tile, title_h + rows * tile + legend_h), _BACKGROUND)
-    with TileRenderer(tile, tile - caption_h) as tiles:
+    lay = _sheet_layout(shapes, columns, tile, title, captions)
+    tile, cols, top = lay["tile"], lay["cols"], lay["title_h"]
+    image = Image.new("RGB", lay["size"], _BACKGROUND)
+    with TileRenderer(tile, tile - lay["caption_h"]) as tiles:
         for i, shape in enumerate(shapes):
             r, c = divmod(i, cols)
-            image.paste(Image.fromarray(tiles.render(shape)), (c * tile, title_h + r * tile))
+            image.paste(Image.fromarray(tiles.render(shape)), (c * tile, top + r * tile))
     draw = ImageDraw.Draw(image)
+    width = cols * tile
     if title:
-        _draw_centred(draw, fit_text(title_font, title, cols * tile - 16), cols * tile / 2, 5,
-                      title_font, _INK)
-    for i, shape in enumerate(shapes):
+        _draw_centred(draw, _fit_text(lay["title_font"], title, width - 16), width / 2, 5,
+                      lay["title_font"], _INK)
+    for i, (shape, caption) in enumerate(zip(shapes, lay["captions"])):
         r, c = divmod(i, cols)
-        _draw_caption(draw, _caption_lines(shape, captions[i]), c * tile,
-                      title_h + r * tile + tile - caption_h, tile, fonts)
-    _draw_grid_lines(draw, rows, cols, tile, title_h, len(shapes))
-    _draw_legend(draw, labels, 0, title_h + rows * tile + 2, cols * tile, fonts[0])
+        lines = [shape.id] + ([str(caption)] if _has_text(caption) else [])
+        _draw_caption(draw, lines, c * tile, top + (r + 1) * tile - lay["caption_h"], tile,
+                      lay["fonts"])
+    _draw_grid_lines(draw, lay, len(shapes))
+    _draw_legend(draw, lay["labels"], 0, top + lay["rows"] * tile + 2, width, lay["fonts"][0])
     _save_png(image, png)
-
-
-def _check_captions(captions, count: int) -> list:
-    if captions is None:
-        return [None] * count
-    captions = list(captions)
-    if len(captions) != count:
-        raise FameError(f"{len(captions)} captions for {count} shapes")
-    return captions
-
-
-def _draw_grid_lines(draw, rows: int, cols: int, tile: int, top: int, count: int) -> None:
-    """Separate the tiles with thin light lines."""
-    colour = (222, 222, 222)
-    for r in range(rows):
-        for c in range(cols):
-            if r * cols + c >= count:
-                continue
-            x0, y0 = c * tile, top + r * tile
-            if c > 0:
-                draw.line([(x0, y0 + 6), (x0, y0 + tile - 6)], fill=colour)
-            if r > 0:
-                draw.line([(x0 + 6, y0), (x0 + tile - 6, y0)], fill=colour)
 
 
 def is_shape_file(path) -> bool:
@@ -585,19 +627,43 @@ def is_shape_file(path) -> bool:
     return isinstance(data, dict) and data.get("format") == FORMAT
 
 
-def sheet_from_dir(directory, png, pattern: str = "*.json", **kw) -> list:
-    """Draw every shape of a folder as a contact sheet.
+def shape_files(path, pattern: str = "*.json", limit: int | None = None) -> list:
+    """Part-graph files of a folder (file-name order, at most ``limit``), or the file itself.
+
+    Files matching ``pattern`` that are not part graphs (``*.contacts.json``,
+    ``*.groups.json``, ...) are skipped.
+
+    Raises
+    ------
+    FameError
+        If the path does not exist or a folder holds no shapes.
+    """
+    path = Path(path)
+    if path.is_file():
+        return [path]
+    if not path.is_dir():
+        raise FameError("no such file or folder", path)
+    files = [p for p in sorted(path.glob(pattern), key=lambda p: p.name)
+             if p.is_file() and is_shape_file(p)]
+    if not files:
+        raise FameError(f"no shapes (files {pattern} with \"format\": \"{FORMAT}\")", path)
+    return files[:limit]
+
+
+def sheet_from_paths(paths, png, pattern: str = "*.json", per_folder: int | None = None,
+                     **kw) -> list:
+    """Draw the shapes of several folders and/or part-graph files as one contact sheet.
 
     Parameters
     ----------
-    directory : str or os.PathLike
-        Folder of ``ID.json`` + ``ID.ply`` shapes. Files matching ``pattern``
-        that are not part graphs (``*.contacts.json``, ``*.groups.json``, ...)
-        are skipped.
+    paths : list of str or os.PathLike
+        Folders of ``ID.json`` + ``ID.ply`` shapes, or single ``ID.json`` files.
     png : str or os.PathLike
         Output file.
     pattern : str
-        Glob pattern of the part-graph files, sorted by file name.
+        Glob pattern of the part-graph files in a folder.
+    per_folder : int, optional
+        Draw only the first shapes of each folder.
     **kw
         Passed to :func:`render_sheet`.
 
@@ -605,18 +671,12 @@ def sheet_from_dir(directory, png, pattern: str = "*.json", **kw) -> list:
     -------
     list of pathlib.Path
         The part-graph files drawn, in sheet order.
-
-    Raises
-    ------
-    FameError
-        If the folder does not exist or holds no shapes, or a shape is broken.
     """
-    directory = Path(directory)
-    if not directory.is_dir():
-        raise FameError("not a folder", directory)
-    files = [p for p in sorted(directory.glob(pattern), key=lambda p: p.name)
-             if p.is_file() and is_shape_file(p)]
-    if not files:
-        raise FameError(f"no shapes (files {pattern} with \"format\": \"{FORMAT}\")", directory)
+    files = [f for p in paths for f in shape_files(p, pattern, per_folder)]
     render_sheet([load_shape(p) for p in files], png, **kw)
     return files
+
+
+def sheet_from_dir(directory, png, pattern: str = "*.json", **kw) -> list:
+    """Draw every shape of one folder as a contact sheet (see :func:`sheet_from_paths`)."""
+    return sheet_from_paths([directory], png, pattern, **kw)

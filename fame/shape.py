@@ -196,30 +196,53 @@ def check_geometry(shape: Shape, path=None) -> None:
             raise FameError(f"part {pid} ({shape.parts[i].name}) has {kind}", path, f"parts/{i}")
 
 
+def write_mesh_ply(path, vertices, faces, face_part) -> None:
+    """Write a binary PLY: double vertices, triangles with an int ``part`` per face.
+
+    Written with numpy in one block (plyfile writes list properties row by row,
+    which is slow for large meshes); plyfile and every PLY reader can read it.
+    """
+    header = (
+        "ply\nformat binary_little_endian 1.0\ncomment FAME shape mesh\n"
+        f"element vertex {len(vertices)}\n"
+        "property double x\nproperty double y\nproperty double z\n"
+        f"element face {len(faces)}\n"
+        "property list uchar int vertex_indices\nproperty int part\nend_header\n"
+    )
+    face = np.empty(len(faces), dtype=[("n", "u1"), ("v", "<i4", (3,)), ("part", "<i4")])
+    face["n"], face["v"], face["part"] = 3, faces, face_part
+    with open(path, "wb") as fh:
+        fh.write(header.encode("ascii"))
+        fh.write(np.ascontiguousarray(vertices, dtype="<f8").tobytes())
+        fh.write(face.tobytes())
+
+
 def save_shape(shape: Shape, json_path) -> None:
-    """Write ``ID.json`` and ``ID.ply`` atomically.
+    """Write ``ID.json`` and ``ID.ply``, validated first, each atomically.
 
     Parameters
     ----------
     shape : Shape
-        The shape to save; validated first.
+        The shape to save.
     json_path : str or os.PathLike
         Path of the part graph; the mesh goes beside it with suffix ``.ply``.
     """
-    from plyfile import PlyData, PlyElement
-
     data = shape.to_json()
     validate(data, "shape", json_path)
     check_geometry(shape, json_path)
-    vert = np.empty(len(shape.vertices), dtype=[("x", "f8"), ("y", "f8"), ("z", "f8")])
-    vert["x"], vert["y"], vert["z"] = shape.vertices.T
-    face = np.empty(len(shape.faces), dtype=[("vertex_indices", "i4", (3,)), ("part", "i4")])
-    face["vertex_indices"] = shape.faces
-    face["part"] = shape.face_part
-    ply = PlyData([PlyElement.describe(vert, "vertex"), PlyElement.describe(face, "face")])
     with atomic_path(mesh_path(json_path)) as tmp:
-        ply.write(str(tmp))
+        write_mesh_ply(tmp, shape.vertices, shape.faces, shape.face_part)
     write_json(json_path, data)
+
+
+def _read_ply(ply_path):
+    """Read a PLY with plyfile, memory-mapping triangle lists when it can."""
+    from plyfile import PlyData, PlyElementParseError
+
+    try:
+        return PlyData.read(str(ply_path), known_list_len={"face": {"vertex_indices": 3}})
+    except PlyElementParseError:  # not all faces are triangles
+        return PlyData.read(str(ply_path))
 
 
 def load_shape(json_path) -> Shape:
@@ -230,18 +253,21 @@ def load_shape(json_path) -> Shape:
     FameError
         If either file is missing, malformed, or inconsistent with the other.
     """
-    from plyfile import PlyData
-
     data = read_json(json_path, "shape")
     ply_path = mesh_path(json_path)
     if not ply_path.exists():
         raise FameError("mesh file not found", ply_path)
     try:
-        ply = PlyData.read(str(ply_path))
+        ply = _read_ply(ply_path)
         vert = ply["vertex"].data
         face = ply["face"].data
         vertices = np.stack([vert["x"], vert["y"], vert["z"]], axis=1).astype(np.float64)
-        faces = np.stack(list(face["vertex_indices"])).astype(np.int64).reshape(-1, 3)
+        faces = np.asarray(face["vertex_indices"])
+        if faces.dtype == object:  # lists of varying length were read row by row
+            faces = np.stack(faces)
+        faces = faces.astype(np.int64)
+        if faces.ndim != 2 or faces.shape[1] != 3:
+            raise FameError("mesh faces must be triangles", ply_path)
         if "part" not in face.dtype.names:
             raise FameError("mesh faces have no `part` property", ply_path)
         face_part = np.asarray(face["part"], dtype=np.int64)

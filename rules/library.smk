@@ -5,7 +5,7 @@ rule library:
     output:
         directory("results/library/{kind}"),
     params:
-        count=config["library"]["count"],
+        n_shapes=config["library"]["count"],
         seed=config["library"]["seed"],
     log:
         "logs/library/{kind}.log",

@@ -5,7 +5,7 @@ from fame.workflow import run
 def job(smk, log):
     from fame.library import build_library
 
-    paths = build_library(smk.wildcards.kind, smk.params.count, smk.params.seed, smk.output[0])
+    paths = build_library(smk.wildcards.kind, smk.params.n_shapes, smk.params.seed, smk.output[0])
     log(f"{len(paths)} {smk.wildcards.kind} shapes written to {smk.output[0]}")
 
 

@@ -1,0 +1,183 @@
+"""Import real part-segmented shapes into the shape format (the *segment* stage).
+
+:func:`import_shape` turns one user model into ``ID.json`` + ``ID.ply``
+(see :mod:`fame.shape`); :func:`import_tree` imports a folder of model
+folders, collecting one error per failed model.
+
+Summary
+-------
+A model is a **folder with one mesh per part** (optionally with a
+``manifest.json``) or a **single mesh file** whose parts are found from a
+label file, a PLY face property, OBJ groups / scene nodes or, for an
+unsegmented mesh, its connected components. The import runs these steps, each
+documented in its module:
+
+* :mod:`.sources`: finding the parts of a model folder (manifest, part-file
+  path safety), telling a folder of models from one model, and the shape id;
+* :mod:`.meshes`: reading mesh files and finding the parts of a single mesh
+  file;
+* :mod:`.parts`: checking and cleaning every part mesh on its own;
+* :mod:`.normalise`: up axis rotation to +Z and scale normalisation;
+* :mod:`.vocabulary`: part names and category from ``data/part_words.yaml``
+  and ``data/category_map.yaml``;
+* :mod:`.symmetry`: symmetric copies among the parts.
+
+Errors
+------
+Every problem is one :class:`fame.errors.FameError` naming the file (and
+field) at fault and what was expected: malformed or invalid manifest, missing
+or unreadable part mesh, a manifest file name that points outside its folder,
+an empty mesh, a zero-area part, non-finite coordinates, or a label file whose
+length does not match the face count. Everything is checked before anything
+is written, so nothing is written for a model that fails.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..errors import FameError
+from ..shape import Part, Shape, save_shape
+from .meshes import CRUMB_AREA, CRUMB_SIZE, PLY_PART_PROPERTIES, read_mesh_file
+from .normalise import UP_ROTATIONS, normalise_meshes, parse_up_axis
+from .parts import SourcePart, prepare_part
+from .sources import (MANIFEST, MESH_SUFFIXES, is_model_tree, model_folders, read_part_folder,
+                      shape_id_for)
+from .symmetry import SYMMETRY_TOLERANCE, symmetry_groups
+from .vocabulary import (DATA_DIR, load_category_map, load_part_words, map_category, part_name,
+                         resolve_category)
+
+__all__ = [
+    "CRUMB_AREA", "CRUMB_SIZE", "DATA_DIR", "MANIFEST", "MESH_SUFFIXES", "PLY_PART_PROPERTIES",
+    "SYMMETRY_TOLERANCE", "UP_ROTATIONS", "SourcePart", "build_shape", "import_shape",
+    "import_tree", "is_model_tree", "load_category_map", "load_part_words", "map_category",
+    "parse_up_axis", "part_name", "resolve_category", "shape_id_for", "symmetry_groups",
+]
+
+
+
+def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None,
+                 up_axis=None) -> Path:
+    """Import one segmented model and write ``OUT_DIR/ID.json`` + ``ID.ply``.
+
+    Parameters
+    ----------
+    src : str or os.PathLike
+        A folder with one mesh per part (optionally with ``manifest.json``), or
+        a single mesh file (see the module docstring for how parts are found).
+    out_dir : str or os.PathLike
+        Output folder (created when the model is written).
+    shape_id : str, optional
+        Shape id; default the folder name or file stem. Sanitised to
+        ``[A-Za-z0-9_.-]``.
+    category : str, optional
+        Category (from :data:`fame.vocab.CATEGORIES`, or a word of
+        ``data/category_map.yaml``); overrides the manifest's category word.
+    labels_file : str or os.PathLike, optional
+        Per-face part labels for a single mesh file.
+    up_axis : str, optional
+        Up axis of the source (``x, y, z, -x, -y, -z``); overrides the manifest.
+
+    Returns
+    -------
+    pathlib.Path
+        The written ``ID.json``.
+
+    Raises
+    ------
+    FameError
+        For any bad input; nothing is written then.
+    """
+    src = Path(src)
+    if not src.exists():
+        raise FameError("source not found; expected a mesh file or a folder of part meshes", src)
+    sid = shape_id_for(src, shape_id)
+    if src.is_dir():
+        if labels_file is not None:
+            raise FameError("a label file applies to a single mesh file, not to a folder",
+                            labels_file)
+        parts, source, manifest = read_part_folder(src)
+    else:
+        parts, source = read_mesh_file(src, labels_file)
+        manifest = {}
+    axis = parse_up_axis(up_axis if up_axis is not None else manifest.get("up_axis", "z"))
+    meshes = [prepare_part(p) for p in parts]
+    meshes, normalisation = normalise(meshes, axis)
+    word = manifest.get("category")
+    categories = resolve_category(category) if category is not None else map_category(word)
+    shape = build_shape(sid, categories, parts, meshes)
+    source.update({"path": src.name, "category_word": word})
+    if manifest.get("name") is not None:
+        source["name"] = manifest["name"]
+    shape.meta = {"source": source, "normalisation": normalisation}
+    json_path = Path(out_dir) / f"{sid}.json"
+    save_shape(shape, json_path)
+    return json_path
+
+
+def import_tree(src, out_dir, **kw):
+    """Import a folder of model folders, or a single model.
+
+    Parameters
+    ----------
+    src : str or os.PathLike
+        A folder whose sub-folders are models (e.g. the IKEA folder), or one
+        model (see :func:`import_shape`).
+    out_dir : str or os.PathLike
+        Output folder.
+    **kw
+        Passed to :func:`import_shape` (``shape_id`` only for a single model).
+
+    Returns
+    -------
+    written : list of pathlib.Path
+        The ``ID.json`` of every imported model.
+    errors : list of FameError
+        One error per model that failed (and wrote nothing).
+    """
+    src = Path(src)
+    if not is_model_tree(src):
+        return _import_all([src], out_dir, kw)
+    if kw.get("shape_id") is not None:
+        raise FameError("a shape id names one model; it cannot be given for a folder of models",
+                        src, "shape_id")
+    subs = sorted(p for p in src.iterdir() if p.is_dir() and not p.name.startswith("."))
+    return _import_all(subs, out_dir, kw)
+
+
+def _import_all(sources, out_dir, kw):
+    """Import each of ``sources``, collecting errors; see :func:`import_tree`."""
+    written, errors, used = [], [], {}
+    for sub in sources:
+        try:
+            sid = shape_id_for(sub, kw.get("shape_id"))
+            if sid in used:
+                raise FameError(f"shape id {sid!r} is already used by {used[sid].name}", sub)
+            written.append(import_shape(sub, out_dir, **kw))
+            used[sid] = sub
+        except FameError as exc:
+            errors.append(exc)
+        except Exception as exc:  # a broken model must not stop the batch
+            errors.append(FameError(f"import failed: {type(exc).__name__}: {exc}", sub))
+    return written, errors
+
+
+def build_shape(shape_id: str, categories: list, parts: list, meshes: list) -> Shape:
+    """Assemble the :class:`Shape` from cleaned, normalised part meshes.
+
+    Parameters
+    ----------
+    shape_id : str
+    categories : list of str
+    parts : list of SourcePart
+        Source descriptions, one per mesh.
+    meshes : list of trimesh.Trimesh
+        Normalised part meshes.
+    """
+    category = categories[0] if categories else None
+    symmetry = symmetry_groups(meshes)
+    shape_parts = [Part(i, part_name(p.words, category), None, symmetry[i],
+                        {"source_file": p.source_file, "source_words": list(p.words),
+                         "source_group": p.group})
+                   for i, p in enumerate(parts)]
+    return Shape.from_part_meshes(shape_id, categories, shape_parts, meshes)

@@ -1,0 +1,153 @@
+"""Procedural stools.
+
+Structural variants, stored in ``meta["variant"]``:
+
+- ``base``: ``three_legs`` (splayed round legs) | ``four_legs`` (splayed round
+  legs or straight square legs) | ``column`` (a column on a round base disc);
+- ``legs``: ``splayed`` | ``straight`` (four straight square legs) | ``none`` (column);
+- ``seat``: ``round`` | ``square`` (three-legged stools are round);
+- ``footrest``: ``none`` | ``ring`` (a ring around splayed legs) | ``stretchers``
+  (between straight legs) | ``column_ring`` (a ring on spokes around the column of
+  a bar stool);
+- ``height``: ``bar`` | ``low``.
+
+Labels: seat ``sitting``; legs, column and base disc ``support``; rings,
+stretchers and footrests ``None``.
+"""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+
+from .furniture_parts import SINK, PartList, four_legs, leg_reach, rod, splayed_leg, union
+from .primitives import box, cylinder, torus
+
+#: Polygon sides of the splayed legs.
+SIDES = 16
+
+
+def _variant(rng):
+    """Draw the structural choices."""
+    base = str(rng.choice(("three_legs", "four_legs", "column")))
+    legs = {"three_legs": "splayed", "column": "none"}.get(base)
+    if legs is None:
+        legs = str(rng.choice(("splayed", "straight")))
+    seat = "round" if base == "three_legs" else str(rng.choice(("round", "square")))
+    height = str(rng.choice(("bar", "low")))
+    rest = {"splayed": "ring", "straight": "stretchers", "none": "column_ring"}[legs]
+    wants = rng.random() < (0.8 if height == "bar" else 0.4 if legs != "none" else 0.0)
+    return {"base": base, "legs": legs, "seat": seat,
+            "footrest": rest if wants else "none", "height": height}
+
+
+def _dims(rng, v):
+    """Draw the continuous sizes (metres)."""
+    bar = v["height"] == "bar"
+    return SimpleNamespace(
+        H=rng.uniform(0.63, 0.78) if bar else rng.uniform(0.42, 0.5),
+        t=rng.uniform(0.03, 0.05), R=rng.uniform(0.15, 0.2), half=rng.uniform(0.15, 0.19),
+        leg=rng.uniform(0.028, 0.042), inset=rng.uniform(0.0, 0.02),
+        rest_z=rng.uniform(0.24, 0.34) if bar else rng.uniform(0.12, 0.2))
+
+
+def _seat(parts, d, v):
+    top, bottom = d.H, d.H - d.t
+    if v["seat"] == "round":
+        mesh = cylinder((0, 0, bottom), (0, 0, top), d.R, 40)
+    else:
+        mesh = box((-d.half, -d.half, bottom), (d.half, d.half, top))
+    parts.add("seat", "sitting", mesh)
+
+
+def _leg_angles(v):
+    """Directions (radians) of the legs seen from above; the first points to the front."""
+    if v["base"] == "three_legs":
+        return -np.pi / 2 + 2 * np.pi * np.arange(3) / 3
+    return np.pi / 4 + np.pi / 2 * np.arange(4)
+
+
+def _top_radius(d, v):
+    """Distance from the centre to the legs' axes under the seat."""
+    r = d.leg / 2
+    if v["seat"] == "round":
+        return d.R - d.inset - r
+    return np.sqrt(2) * (d.half - d.inset - r)
+
+
+def _splayed(parts, rng, d, v):
+    r = d.leg / 2
+    top = _top_radius(d, v)
+    z1 = d.H - d.t
+    bottom = top + rng.uniform(0.06, 0.14) * z1
+    angles = _leg_angles(v)
+    dirs = np.stack([np.cos(angles), np.sin(angles)], 1)
+    legs = [splayed_leg(top * u, bottom * u, 0.0, z1, r, SIDES) for u in dirs]
+    parts.add_group("leg", "support", legs, "legs")
+    if v["footrest"] == "ring":
+        rho = bottom + (top - bottom) * d.rest_z / z1
+        minor = rng.uniform(0.009, 0.013)
+        major = rho + r - SINK + minor
+        parts.add("ring", None, torus((0, 0, d.rest_z), major, minor, "z", (48, 12)))
+
+
+def _straight(parts, rng, d, v):
+    if v["seat"] == "round":
+        a = (d.R - d.inset) / np.sqrt(2) - d.leg / 2
+    else:
+        a = d.half - d.inset - d.leg / 2
+    parts.add_group("leg", "support", four_legs(a, a, 0.0, d.H - d.t, d.leg), "legs")
+    if v["footrest"] != "stretchers":
+        return
+    s = rng.uniform(0.018, 0.8 * d.leg)
+    reach = leg_reach(d.leg)
+    lr = [rod((sx * a, -a + reach, d.rest_z), (sx * a, a - reach, d.rest_z), s)
+          for sx in (-1, 1)]
+    z = d.rest_z + rng.uniform(-1.0, 1.0) * 2 * s
+    fb = [rod((-a + reach, sy * a, z), (a - reach, sy * a, z), s) for sy in (-1, 1)]
+    parts.add_group("stretcher", None, fb, "stretchers_front_back")
+    parts.add_group("stretcher", None, lr, "stretchers_side")
+
+
+def _column(parts, rng, d, v):
+    disc_r = rng.uniform(0.17, 0.23)
+    disc_t = rng.uniform(0.02, 0.035)
+    col_r = rng.uniform(0.025, 0.04)
+    parts.add("base", "support", cylinder((0, 0, 0), (0, 0, disc_t), disc_r, 40))
+    parts.add("column", "support", cylinder((0, 0, disc_t), (0, 0, d.H - d.t), col_r, 24))
+    if v["footrest"] != "column_ring":
+        return
+    minor = rng.uniform(0.009, 0.012)
+    major = rng.uniform(0.14, 0.17)
+    z = max(d.rest_z, disc_t + 0.1)
+    angles = -np.pi / 2 + 2 * np.pi * np.arange(3) / 3
+    dirs = np.stack([np.cos(angles), np.sin(angles), np.zeros(3)], 1)
+    spokes = [cylinder((col_r - SINK) * u + [0, 0, z], major * u + [0, 0, z], 0.75 * minor, 12)
+              for u in dirs]
+    parts.add("footrest", None, union([torus((0, 0, z), major, minor, "z", (48, 12))] + spokes))
+
+
+_BASE = {"splayed": _splayed, "straight": _straight, "none": _column}
+
+
+def generate(rng, shape_id):
+    """Draw one stool.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Source of every random choice.
+    shape_id : str
+        Id of the shape.
+
+    Returns
+    -------
+    fame.shape.Shape
+    """
+    v = _variant(rng)
+    d = _dims(rng, v)
+    parts = PartList("stool")
+    _seat(parts, d, v)
+    _BASE[v["legs"]](parts, rng, d, v)
+    return parts.build(shape_id, v)

@@ -1,0 +1,84 @@
+"""End to end: the real Snakemake scheduler runs the workflow on a tiny config."""
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from shapes import simple_chair, simple_table
+
+from fame.shape import load_shape, save_shape
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def snakemake(workdir, *args):
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
+           "--directory", str(workdir), "--configfile", str(workdir / "config.yaml"),
+           "--cores", "2", *args]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+@pytest.fixture()
+def workdir(tmp_path):
+    parents = tmp_path / "parents"
+    save_shape(simple_chair("chair_a"), parents / "chair_a.json")
+    save_shape(simple_table("table_a"), parents / "table_a.json")
+    parts = tmp_path / "stool_parts"
+    shape = simple_chair("x")
+    parts.mkdir()
+    for pid in shape.part_ids:
+        shape.part_mesh(pid).export(parts / f"part_{pid}.obj")
+    config = yaml.safe_load((REPO / "config.yaml").read_text())
+    config["library"].update(kinds=["chair", "table"], count=2)
+    config["parents"] = str(parents)
+    config["inputs"] = [{"id": "imported", "path": str(parts), "category": "chair"}]
+    config["preprocess"]["contact_samples"] = 5000
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
+    return tmp_path
+
+
+def test_workflow_runs_and_resumes(workdir):
+    run = snakemake(workdir)
+    assert run.returncode == 0, run.stderr[-3000:]
+    res = workdir / "results"
+    assert sorted(p.name for p in (res / "library" / "chair").glob("*.json")) == [
+        "chair_0000.json", "chair_0001.json"]
+    for sid in ("chair_a", "table_a", "imported"):
+        contacts = json.loads((res / "shapes" / f"{sid}.contacts.json").read_text())
+        assert contacts["graph"]["connected"], sid
+        groups = json.loads((res / "shapes" / f"{sid}.groups.json").read_text())
+        assert groups["groups"], sid
+        assert (res / "shapes" / f"{sid}.points.ply").stat().st_size > 2048 * 28
+    assert len(load_shape(res / "shapes" / "imported.json").parts) == 6
+    lib = res / "preprocess" / "library" / "table"
+    assert sorted(p.name for p in lib.glob("*.groups.json")) == [
+        "table_0000.groups.json", "table_0001.groups.json"]
+    again = snakemake(workdir)
+    assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr
+
+
+def test_bad_config_is_one_clear_error(workdir):
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    config["preprocess"]["points"] = "many"
+    (workdir / "config.yaml").write_text(yaml.safe_dump(config))
+    run = snakemake(workdir, "-n")
+    assert run.returncode != 0
+    out = run.stdout + run.stderr
+    assert "config.yaml [preprocess/points]: does not match config schema: 'many' is not of type 'integer'" in out
+
+
+def test_bad_parent_fails_its_job_only(workdir):
+    bad = workdir / "parents" / "chair_a.json"
+    data = json.loads(bad.read_text())
+    data["parts"][0]["label"] = "flying"
+    bad.write_text(json.dumps(data))
+    run = snakemake(workdir, "--keep-going")
+    assert run.returncode != 0
+    assert "chair_a.json [parts/0/label]" in run.stdout + run.stderr
+    assert not (workdir / "results" / "shapes" / "chair_a.json").exists()
+    assert (workdir / "results" / "shapes" / "table_a.groups.json").exists()
+    shutil.rmtree(workdir / "results")
