@@ -20,8 +20,29 @@ def dense_points(mesh, count=3000, seed=0):
     return np.concatenate([pts, mesh.vertices])
 
 
+def _near_box(points, mesh, margin):
+    """Points inside ``mesh``'s bounding box grown by ``margin``."""
+    lo, hi = mesh.bounds[0] - margin, mesh.bounds[1] + margin
+    return points[((points >= lo) & (points <= hi)).all(axis=1)]
+
+
+def _min_distance(points, tree, mesh, count=300):
+    """Exact least distance from ``points`` to ``mesh``, refining the closest samples."""
+    import trimesh
+
+    if len(points) == 0:
+        return np.inf
+    d, _ = tree.query(points)
+    near = points[np.argsort(d)[:count]]
+    return float(trimesh.proximity.closest_point(mesh, near)[1].min())
+
+
 def touch_graph(shape):
-    """Graph of parts whose surfaces come within :data:`TOUCH` of each other."""
+    """Graph of parts whose surfaces come within :data:`TOUCH` of each other.
+
+    Exact point-to-surface distances, in both directions, so that a small part
+    on the middle of a big face is seen touching it.
+    """
     meshes = {pid: shape.part_mesh(pid) for pid in shape.part_ids}
     pts = {pid: dense_points(m) for pid, m in meshes.items()}
     trees = {pid: cKDTree(p) for pid, p in pts.items()}
@@ -32,15 +53,10 @@ def touch_graph(shape):
         hi = np.minimum(meshes[a].bounds[1], meshes[b].bounds[1]) + TOUCH
         if (lo > hi).any():
             continue
-        d, _ = trees[b].query(pts[a], distance_upper_bound=TOUCH * 4)
-        if d.min() < TOUCH * 4:
-            # refine with exact point-to-surface distances near the joint
-            import trimesh
-
-            near = pts[a][d < TOUCH * 4]
-            _, dist, _ = trimesh.proximity.closest_point(meshes[b], near[:200])
-            if dist.min() < TOUCH:
-                g.add_edge(a, b)
+        d = min(_min_distance(_near_box(pts[a], meshes[b], TOUCH), trees[b], meshes[b]),
+                _min_distance(_near_box(pts[b], meshes[a], TOUCH), trees[a], meshes[a]))
+        if d < TOUCH:
+            g.add_edge(a, b)
     return g
 
 

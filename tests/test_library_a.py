@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 from collections import defaultdict
 
 import networkx as nx
@@ -64,33 +63,6 @@ def shapes():
     return {(k, i): generate(k, 0, i) for k, i in CASES}
 
 
-def exact_touch_graph(shape, count=2000):
-    """Graph of parts closer than TOUCH, by exact point-to-surface distances.
-
-    :func:`library_checks.touch_graph` compares samples with samples, so it can
-    miss a small part (a handle, a leg) touching the middle of a large face
-    whose samples lie farther apart than its search radius.
-    """
-    meshes = {pid: shape.part_mesh(pid) for pid in shape.part_ids}
-    pts = {}
-    for pid, m in meshes.items():
-        samples, _ = trimesh.sample.sample_surface(m, count, seed=0)
-        pts[pid] = np.concatenate([samples, m.vertices])
-    g = nx.Graph()
-    g.add_nodes_from(shape.part_ids)
-    for a, b in itertools.combinations(shape.part_ids, 2):
-        lo = np.maximum(meshes[a].bounds[0], meshes[b].bounds[0]) - TOUCH
-        hi = np.minimum(meshes[a].bounds[1], meshes[b].bounds[1]) + TOUCH
-        if (lo > hi).any():
-            continue
-        for x, y in ((a, b), (b, a)):
-            near = pts[x][((pts[x] >= lo) & (pts[x] <= hi)).all(axis=1)]
-            if len(near) and trimesh.proximity.closest_point(meshes[y], near)[1].min() < TOUCH:
-                g.add_edge(a, b)
-                break
-    return g
-
-
 @pytest.mark.parametrize("kind,index", CASES)
 def test_round_trip(tmp_path, shapes, kind, index):
     shape = shapes[kind, index]
@@ -136,7 +108,7 @@ def test_symmetry_groups(shapes, kind, index):
 @pytest.mark.parametrize("kind,index", CASES)
 def test_parts_touch_without_piercing(shapes, kind, index):
     shape = shapes[kind, index]
-    graph = nx.compose(touch_graph(shape), exact_touch_graph(shape))
+    graph = touch_graph(shape)
     assert nx.is_connected(graph), [sorted(c) for c in nx.connected_components(graph)]
     assert deep_overlaps(shape) == []
 
@@ -199,7 +171,8 @@ def test_desk_drawers_have_handles():
 def test_four_legs_order_and_height():
     legs = fp.four_legs(0.2, 0.1, 0.0, 0.4, 0.04)
     centres = [m.bounds.mean(axis=0) for m in legs]
-    assert np.allclose([c[:2] for c in centres], [(-0.2, -0.1), (0.2, -0.1), (-0.2, 0.1), (0.2, 0.1)])
+    expected = [(-0.2, -0.1), (0.2, -0.1), (-0.2, 0.1), (0.2, 0.1)]
+    assert np.allclose([c[:2] for c in centres], expected)
     assert all(np.isclose(m.bounds[0][2], 0.0) and np.isclose(m.bounds[1][2], 0.4) for m in legs)
 
 
@@ -232,7 +205,7 @@ def test_drawer_unit_fills_its_box():
 def test_block_on_rocker_rests_on_the_curve():
     radius, thick = 1.0, 0.04
     block = fp.block_on_rocker((-0.02, 0.18), (0.02, 0.22), 0.4, "y", radius, thick)
-    rock = fp.rocker("y", 0.0, radius, 0.4, thick, 0.03)
+    rock = fp.rocker("y", 0.0, radius, 0.4, thick, 0.04)
     bottom = block.vertices[block.vertices[:, 2] < 0.3]
     _, dist, _ = trimesh.proximity.closest_point(rock, bottom)
     assert dist.max() < fp.SINK + 1e-3

@@ -12,15 +12,23 @@ label file, a PLY face property, OBJ groups / scene nodes or, for an
 unsegmented mesh, its connected components. The import runs these steps, each
 documented in its module:
 
-* :mod:`.sources`: finding the parts of a model folder (manifest, part-file
-  path safety), telling a folder of models from one model, and the shape id;
+* :mod:`.sources`: finding the parts of a model folder (the manifest's
+  ``parts[].file`` in order, else every mesh file sorted by name; part files
+  must stay inside the folder), telling a folder of models from one model,
+  and the shape id (folder name or file stem, sanitised to ``[A-Za-z0-9_.-]``);
 * :mod:`.meshes`: reading mesh files and finding the parts of a single mesh
-  file;
-* :mod:`.parts`: checking and cleaning every part mesh on its own;
-* :mod:`.normalise`: up axis rotation to +Z and scale normalisation;
-* :mod:`.vocabulary`: part names and category from ``data/part_words.yaml``
-  and ``data/category_map.yaml``;
-* :mod:`.symmetry`: symmetric copies among the parts.
+  file (label file, PLY face property, OBJ groups / scene nodes, else
+  connected components with crumbs merged);
+* :mod:`.parts`: checking and cleaning every part mesh on its own
+  (:func:`fame.cleaning.clean_mesh`); parts stay separate meshes;
+* :mod:`.normalise`: rotation of the up axis to +Z, then uniform scaling to a
+  bounding-box diagonal of 1.0, the box centred on ``x = y = 0`` with its
+  bottom on ``z = 0`` (recorded in ``meta["normalisation"]``);
+* :mod:`.vocabulary`: part names (``data/part_words.yaml``, else ``part``) and
+  the category (``category`` argument, else the manifest's word mapped with
+  ``data/category_map.yaml``); labels are ``None``;
+* :mod:`.symmetry`: parts that are symmetric copies share a symmetry group
+  ``"sym0"``, ``"sym1"``, ...
 
 Errors
 ------
@@ -55,7 +63,6 @@ __all__ = [
 ]
 
 
-
 def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None,
                  up_axis=None) -> Path:
     """Import one segmented model and write ``OUT_DIR/ID.json`` + ``ID.ply``.
@@ -64,7 +71,8 @@ def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None
     ----------
     src : str or os.PathLike
         A folder with one mesh per part (optionally with ``manifest.json``), or
-        a single mesh file (see the module docstring for how parts are found).
+        a single mesh file (see :mod:`fame.importer.sources` and
+        :mod:`fame.importer.meshes` for how parts are found).
     out_dir : str or os.PathLike
         Output folder (created when the model is written).
     shape_id : str, optional
@@ -102,7 +110,7 @@ def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None
         manifest = {}
     axis = parse_up_axis(up_axis if up_axis is not None else manifest.get("up_axis", "z"))
     meshes = [prepare_part(p) for p in parts]
-    meshes, normalisation = normalise(meshes, axis)
+    meshes, normalisation = normalise_meshes(meshes, axis)
     word = manifest.get("category")
     categories = resolve_category(category) if category is not None else map_category(word)
     shape = build_shape(sid, categories, parts, meshes)
@@ -141,8 +149,7 @@ def import_tree(src, out_dir, **kw):
     if kw.get("shape_id") is not None:
         raise FameError("a shape id names one model; it cannot be given for a folder of models",
                         src, "shape_id")
-    subs = sorted(p for p in src.iterdir() if p.is_dir() and not p.name.startswith("."))
-    return _import_all(subs, out_dir, kw)
+    return _import_all(model_folders(src), out_dir, kw)
 
 
 def _import_all(sources, out_dir, kw):

@@ -44,6 +44,11 @@ _OBJ_SPLIT = {"split_object": True, "split_objects": True, "split_groups": True,
               "group_material": False, "maintain_order": True}
 
 
+def unreadable(exc, path, what="mesh") -> FameError:
+    """Return the error for a mesh file that its reader failed on with ``exc``."""
+    return FameError(f"cannot read {what}: {type(exc).__name__}: {exc}", path)
+
+
 def load_mesh(path):
     """Load a mesh file as one :class:`trimesh.Trimesh` (scenes concatenated).
 
@@ -61,9 +66,9 @@ def load_mesh(path):
     try:
         mesh = trimesh.load(str(path), force="mesh", process=False, **kw)
     except Exception as exc:  # trimesh raises many kinds on unreadable input
-        raise FameError(f"cannot read mesh: {type(exc).__name__}: {exc}", path) from None
+        raise unreadable(exc, path) from None
     if not isinstance(mesh, trimesh.Trimesh):
-        return trimesh.Trimesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), process=False)
+        return empty_mesh()
     return mesh
 
 
@@ -97,7 +102,7 @@ def read_mesh_file(path, labels_file=None):
         source["segmentation"] = "groups"
         return [SourcePart(m, path, f"group {name!r}", path.name, [name], name)
                 for name, m in groups], source
-    mesh = groups[0][1] if groups else submesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=int))
+    mesh = groups[0][1] if groups else empty_mesh()
     check_raw(SourcePart(mesh, path))
     source["segmentation"] = "connected components"
     return split_components(mesh, path), source
@@ -118,7 +123,7 @@ def read_groups(path) -> list:
     try:
         scene = trimesh.load_scene(str(path), process=False, **kw)
     except Exception as exc:  # trimesh raises many kinds on unreadable input
-        raise FameError(f"cannot read mesh: {type(exc).__name__}: {exc}", path) from None
+        raise unreadable(exc, path) from None
     out = []
     for name in sorted(scene.geometry):
         geom = scene.geometry[name]
@@ -195,7 +200,7 @@ def read_ply_face_labels(path):
         key = "vertex_indices" if "vertex_indices" in face.dtype.names else "vertex_index"
         faces, labels = triangulate(face[key], np.asarray(face[prop]).astype(np.int64))
     except Exception as exc:  # plyfile raises many kinds on corrupt input
-        raise FameError(f"cannot read PLY mesh: {type(exc).__name__}: {exc}", path) from None
+        raise unreadable(exc, path, "PLY mesh") from None
     if len(faces) and (faces.min() < 0 or faces.max() >= len(vertices)):
         raise FameError("face index out of range of the vertices", path)
     return trimesh.Trimesh(vertices, faces, process=False), labels, prop
@@ -294,7 +299,7 @@ def merge_crumbs(vertices, faces, labels) -> np.ndarray:
     _, labels = np.unique(labels, return_inverse=True)
     count = labels.max() + 1
     tri = vertices[faces]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    area = triangle_areas(tri)
     comp_area = np.bincount(labels, weights=area, minlength=count)
     lo = np.full((count, 3), np.inf)
     hi = np.full((count, 3), -np.inf)
@@ -333,6 +338,4 @@ def split_components(mesh, path) -> list:
     if len(faces) == 0:
         raise FameError("zero-area mesh: every triangle is degenerate", path)
     labels = merge_crumbs(vertices, faces, component_labels(faces, len(vertices)))
-    return [SourcePart(submesh(vertices, faces[labels == c]), path, f"component {c}",
-                       path.name, [], f"component {c}")
-            for c in range(labels.max() + 1)]
+    return split_by_labels(welded, labels, path, "component")

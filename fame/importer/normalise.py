@@ -46,7 +46,7 @@ def parse_up_axis(axis) -> str:
     return name
 
 
-def normalise(meshes, up_axis: str):
+def normalise_meshes(meshes, up_axis: str):
     """Rotate to +Z up and normalise scale and position.
 
     Parameters

@@ -16,7 +16,6 @@ from ..cleaning import clean_mesh
 from ..errors import FameError
 
 
-
 @dataclass
 class SourcePart:
     """One part as read from the source, before cleaning and normalisation.
@@ -50,6 +49,13 @@ class SourcePart:
         return FameError(prefix + message, self.origin)
 
 
+def empty_mesh():
+    """Return a mesh with no vertices and no faces."""
+    import trimesh
+
+    return trimesh.Trimesh(np.zeros((0, 3)), np.zeros((0, 3), dtype=np.int64), process=False)
+
+
 def submesh(vertices, faces):
     """Return the mesh of some faces, keeping only the vertices they use."""
     import trimesh
@@ -58,11 +64,14 @@ def submesh(vertices, faces):
     return trimesh.Trimesh(vertices[used], inverse.reshape(-1, 3), process=False)
 
 
+def triangle_areas(tri) -> np.ndarray:
+    """Return the area of every triangle of a ``(f, 3, 3)`` array of corners."""
+    return 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+
+
 def triangle_area(mesh) -> float:
     """Return the total triangle area of a mesh."""
-    tri = np.asarray(mesh.vertices)[np.asarray(mesh.faces)]
-    return float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]),
-                                      axis=1).sum())
+    return float(triangle_areas(np.asarray(mesh.vertices)[np.asarray(mesh.faces)]).sum())
 
 
 def is_zero_area(mesh) -> bool:
@@ -70,6 +79,12 @@ def is_zero_area(mesh) -> bool:
     v = np.asarray(mesh.vertices)
     diag = float(np.linalg.norm(v.max(axis=0) - v.min(axis=0))) if len(v) else 0.0
     return len(mesh.faces) == 0 or triangle_area(mesh) <= 1e-12 * max(diag, 1e-300) ** 2
+
+
+def check_area(part: SourcePart, mesh) -> None:
+    """Raise a zero-area error about ``part`` if ``mesh`` (the part, raw or cleaned) has none."""
+    if is_zero_area(mesh):
+        raise part.error(f"zero-area part: all {len(part.mesh.faces)} triangles are degenerate")
 
 
 def check_raw(part: SourcePart) -> None:
@@ -88,8 +103,7 @@ def check_raw(part: SourcePart) -> None:
         bad = int(np.nonzero(~finite)[0][0])
         raise part.error(f"non-finite vertex coordinates (first at vertex {bad}); "
                          "expected finite numbers")
-    if is_zero_area(part.mesh):
-        raise part.error(f"zero-area part: all {len(f)} triangles are degenerate")
+    check_area(part, part.mesh)
 
 
 def prepare_part(part: SourcePart):
@@ -102,6 +116,5 @@ def prepare_part(part: SourcePart):
     """
     check_raw(part)
     mesh = clean_mesh(part.mesh)
-    if is_zero_area(mesh):
-        raise part.error(f"zero-area part: all {len(part.mesh.faces)} triangles are degenerate")
+    check_area(part, mesh)
     return mesh

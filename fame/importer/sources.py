@@ -48,7 +48,12 @@ def is_model_tree(src) -> bool:
     src = Path(src)
     if not src.is_dir() or (src / MANIFEST).exists() or mesh_files(src):
         return False
-    return any(p.is_dir() and not p.name.startswith(".") for p in src.iterdir())
+    return bool(model_folders(src))
+
+
+def model_folders(folder) -> list:
+    """Return the non-hidden sub-folders of ``folder``, sorted by name."""
+    return sorted(p for p in Path(folder).iterdir() if p.is_dir() and not p.name.startswith("."))
 
 
 def shape_id_for(src, shape_id=None) -> str:

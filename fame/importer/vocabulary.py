@@ -21,7 +21,7 @@ from ..vocab import CATEGORIES, CATEGORY_PART_NAMES, PART_NAMES
 
 
 #: Folder holding ``part_words.yaml`` and ``category_map.yaml``.
-DATA_DIR = Path(__file__).resolve().parents[1] / "data"
+DATA_DIR = Path(__file__).resolve().parents[2] / "data"
 
 
 def _read_yaml(path):
@@ -32,6 +32,12 @@ def _read_yaml(path):
         return yaml.safe_load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as exc:
         raise FameError(f"cannot read YAML: {exc}", path) from None
+
+
+def unknown_category(word, path, field) -> FameError:
+    """Return the error for ``word`` that is not one of :data:`fame.vocab.CATEGORIES`."""
+    return FameError(f"unknown category {word!r}; expected one of {', '.join(CATEGORIES)}",
+                     path, field)
 
 
 @lru_cache(maxsize=None)
@@ -79,8 +85,7 @@ def load_category_map(path=DATA_DIR / "category_map.yaml") -> dict:
         raise FameError("expected a mapping from category words to categories", path)
     for word, cat in data.items():
         if cat not in CATEGORIES:
-            raise FameError(f"unknown category {cat!r}; expected one of {', '.join(CATEGORIES)}",
-                            path, str(word))
+            raise unknown_category(cat, path, str(word))
     return {str(k).lower(): v for k, v in data.items()}
 
 
@@ -129,6 +134,5 @@ def resolve_category(category: str) -> list:
         return [category]
     mapped = map_category(category)
     if not mapped:
-        raise FameError(f"unknown category {category!r}; expected one of {', '.join(CATEGORIES)}",
-                        None, "category")
+        raise unknown_category(category, None, "category")
     return mapped

@@ -94,7 +94,8 @@ def _side_panels(parts, rng, d, v):
     if v["stretchers"]:
         depth = rng.uniform(0.02, 0.03)
         z = d.H - d.t
-        parts.add("stretcher", None, box((-d.x_end + h, y - 0.02 - depth, z - rng.uniform(0.06, 0.1)),
+        low = z - rng.uniform(0.06, 0.1)
+        parts.add("stretcher", None, box((-d.x_end + h, y - 0.02 - depth, low),
                                          (d.x_end - h, y - 0.02, z)))
 
 

@@ -28,7 +28,8 @@ from types import SimpleNamespace
 import numpy as np
 
 from .furniture_parts import (SINK, PartList, block_on_rocker, caster, caster_top,
-                              four_legs, leg_reach, mirror_x, rocker, rocker_half_angle, rod,
+                              four_legs, leg_reach, mirror_x, rocker,
+                              rotate_z, rocker_half_angle, rod,
                               slatted_panel, union)
 from .primitives import box, cylinder
 
@@ -118,17 +119,11 @@ def _swivel(parts, rng, d, v):
     hub = cylinder((0, 0, z0), (0, 0, z0 + star_h + 0.03), hub_r, 24)
     shaft = cylinder((0, 0, z0), (0, 0, d.H - d.t), rng.uniform(0.022, 0.03), 20)
     parts.add("column", "support", union([hub, shaft]))
-    legs, wheels = [], []
-    for k in range(5):
-        ang = -np.pi / 2 + 2 * np.pi * k / 5
-        rot = np.array([[np.cos(ang), -np.sin(ang), 0], [np.sin(ang), np.cos(ang), 0], [0, 0, 1]])
-        m = box((hub_r - SINK, -width / 2, z0), (reach, width / 2, z0 + star_h))
-        m.vertices = m.vertices @ rot.T
-        legs.append(m)
-        c = (reach - 0.025) * np.array([np.cos(ang), np.sin(ang)])
-        w = caster(c[0], c[1], wheel_r, 0.8 * width, "y")
-        w.vertices = (w.vertices - [c[0], c[1], 0]) @ rot.T + [c[0], c[1], 0]
-        wheels.append(w)
+    star_leg = box((hub_r - SINK, -width / 2, z0), (reach, width / 2, z0 + star_h))
+    wheel = caster(reach - 0.025, 0.0, wheel_r, 0.8 * width, "y")
+    angles = -np.pi / 2 + 2 * np.pi * np.arange(5) / 5
+    legs = [rotate_z(star_leg, a) for a in angles]
+    wheels = [rotate_z(wheel, a) for a in angles]
     parts.add_group("star_leg", "support", legs, "star_legs")
     parts.add_group("wheel", "rolling", wheels, "wheels")
 

@@ -59,16 +59,16 @@ def _posts(parts, rng, d, v):
         rockers = [rocker("y", sx * cx, radius, half, thick, width) for sx in (-1, 1)]
         parts.add_group("rocker", "rocking", rockers, "rockers")
         return z0
-    z0 = 0.0
-    if v["base"] == "wheels":
-        radius = rng.uniform(0.03, 0.045)
-        z0 = caster_top(radius)
-        wheels = [caster(sx * cx, sy * cy, radius, rng.uniform(0.02, p - 0.012), "y")
-                  for sy in (-1, 1) for sx in (-1, 1)]
-    posts = [leg(sx * cx, sy * cy, z0, z0 + d.height, p) for sy in (-1, 1) for sx in (-1, 1)]
+    wheels = v["base"] == "wheels"
+    radius = rng.uniform(0.03, 0.045)
+    z0 = caster_top(radius) if wheels else 0.0
+    corners = [(sx * cx, sy * cy) for sy in (-1, 1) for sx in (-1, 1)]
+    posts = [leg(x, y, z0, z0 + d.height, p) for x, y in corners]
     parts.add_group("post", "support", posts, "posts")
-    if v["base"] == "wheels":
-        parts.add_group("wheel", "rolling", wheels, "wheels")
+    if wheels:
+        width = rng.uniform(0.02, p - 0.012)
+        parts.add_group("wheel", "rolling", [caster(x, y, radius, width, "y") for x, y in corners],
+                        "wheels")
     return z0
 
 

@@ -30,7 +30,7 @@ def _variant(rng):
     base = str(rng.choice(("four_legs", "one_unit", "two_units", "panels")))
     side = {"one_unit": str(rng.choice(("left", "right"))), "two_units": "both"}.get(base, "none")
     return {"base": base, "unit_side": side,
-            "drawers": int(rng.integers(1, 4)) if side != "none" else 0,
+            "drawers": int(rng.choice((1, 2, 3), p=[0.2, 0.4, 0.4])) if side != "none" else 0,
             "handles": str(rng.choice(("bar", "knob"))),
             "center_drawer": base != "one_unit" and bool(rng.random() < 0.4),
             "apron": base == "four_legs" and bool(rng.random() < 0.5)}

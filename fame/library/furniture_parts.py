@@ -119,6 +119,15 @@ def mirror_x(mesh):
     return m
 
 
+def rotate_z(mesh, angle):
+    """A copy of ``mesh`` turned by ``angle`` radians about the vertical axis x = y = 0."""
+    import trimesh
+
+    m = mesh.copy()
+    m.apply_transform(trimesh.transformations.rotation_matrix(angle, [0, 0, 1]))
+    return m
+
+
 def leg(x, y, z0, z1, thickness, round_leg=False, sections=16):
     """One vertical leg centred on ``(x, y)`` from ``z0`` to ``z1``.
 
@@ -203,10 +212,14 @@ def slatted_panel(lo, hi, count, width, axis="x", end_gaps=True):
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     k = "xyz".index(axis)
     span = hi[k] - lo[k]
-    gap = (span - count * width) / (count + 1 if end_gaps else max(count - 1, 1))
-    start = lo[k] + (gap if end_gaps else 0.0)
-    if not end_gaps and count == 1:
-        start = lo[k] + (span - width) / 2
+    if end_gaps:
+        gap = (span - count * width) / (count + 1)
+        start = lo[k] + gap
+    elif count > 1:
+        gap = (span - count * width) / (count - 1)
+        start = lo[k]
+    else:
+        gap, start = 0.0, lo[k] + (span - width) / 2
     slats = []
     for i in range(count):
         a, b = lo.copy(), hi.copy()
@@ -380,7 +393,7 @@ def splayed_leg(top_xy, bottom_xy, z0, z1, radius, sides=16):
 
 
 def caster(x, y, radius, width, axis="x"):
-    """A wheel standing on the floor under ``(x, y)``; what it carries starts at :func:`caster_top`."""
+    """A wheel on the floor under ``(x, y)``; what it carries starts at :func:`caster_top`."""
     return wheel((x, y, radius), radius, width, axis)
 
 

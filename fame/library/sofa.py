@@ -63,14 +63,13 @@ def _legs(parts, d, v):
 def _cushions(parts, rng, d, v):
     n = v["seats"]
     y_back = d.D / 2 - d.back_t
-    seats = [box((-d.half_in + i * d.cw, -d.D / 2, d.zb), (-d.half_in + (i + 1) * d.cw, y_back, d.H))
-             for i in range(n)]
+    xs = [-d.half_in + i * d.cw for i in range(n + 1)]
+    seats = [box((x0, -d.D / 2, d.zb), (x1, y_back, d.H)) for x0, x1 in zip(xs, xs[1:])]
     parts.add_group("cushion", "sitting", seats, "seat_cushions")
     if v["back_cushions"]:
         depth = rng.uniform(0.12, 0.2)
         top = d.top - rng.uniform(0.0, 0.06)
-        backs = [box((-d.half_in + i * d.cw, y_back - depth, d.H),
-                     (-d.half_in + (i + 1) * d.cw, y_back, top)) for i in range(n)]
+        backs = [box((x0, y_back - depth, d.H), (x1, y_back, top)) for x0, x1 in zip(xs, xs[1:])]
         parts.add_group("cushion", "leaning", backs, "back_cushions")
 
 

@@ -80,7 +80,8 @@ def rounded(points, reach, steps=6):
     Returns
     -------
     (p, 3) float
-        The path; its first and last segments keep their directions.
+        The path, without repeated points; its first and last segments keep
+        their directions.
     """
     pts = np.asarray(points, float)
     out = [pts[0]]
@@ -91,8 +92,9 @@ def rounded(points, reach, steps=6):
         t2 = b + (c - b) / np.linalg.norm(c - b) * dc
         s = np.linspace(0, 1, steps)[:, None]
         out += list((1 - s) ** 2 * t1 + 2 * s * (1 - s) * b + s ** 2 * t2)
-    out.append(pts[-1])
-    return np.array(out)
+    out = np.array(out + [pts[-1]])
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(out, axis=0), axis=1) > 1e-9])
+    return out[keep]
 
 
 def tube(path, radius, sections=12):

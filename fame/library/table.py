@@ -22,7 +22,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from .furniture_parts import PartList, four_legs, leg_reach, mirror_x, rod, union
+from .furniture_parts import PartList, four_legs, leg_reach, mirror_x, rod, rotate_z, union
 from .primitives import box, cylinder
 
 
@@ -117,12 +117,8 @@ def _column(parts, rng, d, v):
     shaft = cylinder((0, 0, 0), (0, 0, d.zb), col_r, 24)
     parts.add("column", "support", union([shaft, box((-hub, -hub, 0), (hub, hub, foot_h + 0.03))]))
     reach = rng.uniform(0.25, 0.35)
-    feet = []
-    for k in range(4):
-        m = box((hub, -foot_w / 2, 0), (reach, foot_w / 2, foot_h))
-        c, s = np.cos(k * np.pi / 2), np.sin(k * np.pi / 2)
-        m.vertices = m.vertices @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]).T
-        feet.append(m)
+    foot = box((hub, -foot_w / 2, 0), (reach, foot_w / 2, foot_h))
+    feet = [rotate_z(foot, k * np.pi / 2) for k in range(4)]
     parts.add_group("leg", "support", feet, "feet")
 
 
