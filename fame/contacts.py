@@ -12,7 +12,10 @@ region (the centre, each end, or each corner quadrant).
 
 Detection runs on a dense, deterministic sample of the mesh (``samples``
 points, default 20000) rather than on the 2048 analysis points: at 1% of the
-diagonal, 2048 points are too sparse to see thin joints reliably.
+diagonal, 2048 points are too sparse to see thin joints reliably. Where the
+boxes of two parts meet but that sample finds no close pair (a knob on a large
+drawer front can fall between samples), the faces inside the boxes' overlap
+are sampled again, densely, before the pair is declared apart.
 """
 
 from __future__ import annotations
@@ -21,6 +24,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .sampling import sample_points
+
+#: Samples per part in the overlap box of a pair that the dense sample missed.
+REFINE_SAMPLES = 4000
 
 #: Number of contact points of each kind.
 KIND_POINTS = {"corners": 4, "extremities": 2, "single": 1}
@@ -34,6 +40,46 @@ def _pair_region(pa, pb, tree_a, tree_b, threshold):
     first = np.concatenate([pa[near_a], pa[ia[near_b]]])
     second = np.concatenate([pb[ib[near_a]], pb[near_b]])
     return first, second
+
+
+def _faces_in_box(vertices, faces, lo, hi):
+    """Faces whose bounding boxes meet the box ``lo``-``hi``."""
+    tri = vertices[faces]
+    meet = (tri.max(axis=1) >= lo).all(axis=1) & (tri.min(axis=1) <= hi).all(axis=1)
+    return faces[meet]
+
+
+def _sample_in_box(vertices, faces, lo, hi, count, rng):
+    """Area-uniform samples of the faces meeting a box, kept inside the box."""
+    faces = _faces_in_box(vertices, faces, lo, hi)
+    if len(faces) == 0:
+        return np.empty((0, 3))
+    tri = vertices[faces]
+    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    if area.sum() <= 0:
+        return np.empty((0, 3))
+    pick = rng.choice(len(faces), size=count, p=area / area.sum())
+    r = rng.random((count, 2))
+    flip = r.sum(axis=1) > 1
+    r[flip] = 1 - r[flip]
+    t = tri[pick]
+    pts = t[:, 0] + r[:, :1] * (t[:, 1] - t[:, 0]) + r[:, 1:] * (t[:, 2] - t[:, 0])
+    return pts[((pts >= lo) & (pts <= hi)).all(axis=1)]
+
+
+def _refined_region(shape, a, b, lo, hi, threshold, count, seed):
+    """Close point pairs of parts ``a`` and ``b`` from a dense sample of their overlap box.
+
+    Used when the shape-wide sample finds no close pair although the parts'
+    boxes meet: a small part (a knob) on a large face can fall between samples.
+    """
+    rng = np.random.default_rng([seed, a, b])
+    v, f = shape.vertices, shape.faces
+    pa = _sample_in_box(v, f[shape.face_part == a], lo, hi, count, rng)
+    pb = _sample_in_box(v, f[shape.face_part == b], lo, hi, count, rng)
+    if len(pa) == 0 or len(pb) == 0:
+        return pa[:0], pb[:0]
+    return _pair_region(pa, pb, cKDTree(pa), cKDTree(pb), threshold)
 
 
 def _kind(mid, spread):
@@ -135,6 +181,11 @@ def find_contacts(shape, threshold_fraction=0.01, spread_fraction=0.05, samples=
                 if pid not in trees:
                     trees[pid] = cKDTree(pts[pid])
             first, second = _pair_region(pts[a], pts[b], trees[a], trees[b], threshold)
+            if len(first) == 0:
+                lo = np.maximum(box[a][0], box[b][0])
+                hi = np.minimum(box[a][1], box[b][1])
+                first, second = _refined_region(shape, a, b, lo, hi, threshold, REFINE_SAMPLES,
+                                                seed)
             if len(first) == 0:
                 continue
             kind, cpts = contact_points(first, second, spread_fraction * diag)

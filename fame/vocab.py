@@ -65,7 +65,7 @@ CATEGORY_PART_NAMES = {
     "cabinet": ("top", "side_panel", "back_panel", "bottom", "door", "drawer", "handle",
                 "shelf_board", "leg", "base", "divider"),
     "basket": ("basket", "bottom", "wall", "rim", "handle", "foot"),
-    "cart": ("basket", "shelf_board", "handle", "wheel", "axle", "frame", "leg", "post"),
+    "cart": ("basket", "shelf_board", "handle", "wheel", "axle", "frame", "leg", "post", "hook"),
     "stroller": ("seat", "back", "basket", "bassinet", "canopy", "handle", "wheel", "axle",
                  "frame", "footrest"),
     "coat_stand": ("pole", "hook", "base", "leg", "rail", "shelf_board", "top"),

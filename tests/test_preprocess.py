@@ -97,3 +97,17 @@ def test_preprocess_shape_is_deterministic():
     a = preprocess_shape(simple_chair(), params)
     b = preprocess_shape(simple_chair(), params)
     assert np.array_equal(a[0].points, b[0].points) and a[1] == b[1] and a[2] == b[2]
+
+
+def test_small_knob_on_large_face_is_found():
+    from fame.library.primitives import box, cylinder
+    from fame.shape import Part, Shape
+
+    parts = [Part(0, "door", None), Part(1, "handle", "grasping")]
+    meshes = [box([-1.0, 0.0, 0.0], [1.0, 0.02, 2.0]),  # a 2 m x 2 m panel
+              cylinder([0.3, 0.0, 1.0], [0.3, -0.02, 1.0], 0.008)]  # a 16 mm knob on it
+    shape = Shape.from_part_meshes("door", [], parts, meshes)
+    data = find_contacts(shape, samples=2000)  # far too sparse to see the knob's joint
+    assert data["graph"]["edges"] == [[0, 1]]
+    point = np.array(data["pairs"][0]["points"][0])
+    assert np.linalg.norm(point - [0.3, 0.0, 1.0]) < 0.02

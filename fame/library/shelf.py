@@ -63,8 +63,8 @@ def _bookcase(parts, rng, v):
     n = v["boards"]
     cols = {"none": 1, "rows": 1, "columns": int(rng.integers(2, 4))}[v["dividers"]]
     t = rng.uniform(0.016, 0.025)
-    gap = rng.uniform(0.26, 0.36)
     z0 = base_height(rng, v["base"])
+    gap = min(rng.uniform(0.26, 0.36), (2.05 - z0 - (n + 2) * t) / (n + 1))
     case = Case(W=cols * rng.uniform(0.4, 0.5) if cols > 1 else rng.uniform(0.6, 0.95),
                 D=rng.uniform(0.25, 0.4), z0=z0, H=(n + 1) * gap + (n + 2) * t, t=t,
                 back=rng.uniform(0.01, 0.014) if v["back"] else 0.0)

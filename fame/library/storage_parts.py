@@ -175,6 +175,28 @@ def j_hook(start, out, rise, radius, up=(0.0, 0.0, 1.0)):
     return tube(path, radius, 10)
 
 
+def push_handle(x, y, z0, rise, back, radius):
+    """A push handle: a tube up from two post tops at ``(+-x, y, z0)`` and across.
+
+    Parameters
+    ----------
+    x, y, z0 : float
+        The posts' top centres are ``(-x, y, z0)`` and ``(x, y, z0)``; the tube
+        stands on them face to face.
+    rise : float
+        Height of the straight, vertical feet.
+    back : float
+        How far the grip is swept back (+Y) and up beyond the feet (0: straight).
+    radius : float
+        Tube radius.
+    """
+    side = [(x, y, z0), (x, y, z0 + rise)]
+    if back > 0:
+        side.append((x, y + back, z0 + rise + 0.6 * back))
+    left = [(-a, b, c) for a, b, c in side]
+    return tube(rounded(left + side[::-1], 0.04, 8), radius, 14)
+
+
 def bent_plate(center, axis, r_in, r_out, a0, a1, length, segments=24):
     """A plate bent round ``axis``: an annular sector extruded along the axis.
 
@@ -565,7 +587,7 @@ def _doors(parts, case, xa, xb, zlo, zhi, count, style):
         z = min((z0 + z1) / 2, max(z0 + 0.1, 1.0))
         length = min(0.16, 0.5 * (z1 - z0))
         handles.append(handle((x, c.y_front, z), length, style, "z"))
-    group = "doors" if count > 1 else None
+    pair = f"doors_{len(parts.parts)}" if count > 1 else None
     for door, h in zip(doors, handles):
-        parts.add("door", None, door, group)
-        parts.add("handle", "grasping", h, group and "door_handles")
+        parts.add("door", None, door, pair)
+        parts.add("handle", "grasping", h, pair and f"handles_{pair}")
