@@ -22,10 +22,11 @@ def alternatives(ids):
 
 
 def library_targets():
-    """The library and its preprocessing, per configured kind."""
+    """The library, its contact sheets and its preprocessing, per configured kind."""
     kinds = config["library"]["kinds"]
-    return expand("results/library/{kind}", kind=kinds) + expand(
-        "results/preprocess/library/{kind}", kind=kinds
+    return expand(
+        ["results/library/{kind}", "results/library/{kind}.png", "results/preprocess/library/{kind}"],
+        kind=kinds,
     )
 
 

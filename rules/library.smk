@@ -13,3 +13,18 @@ rule library:
         "../envs/fame.yaml"
     script:
         "../scripts/library.py"
+
+
+rule library_sheet:
+    input:
+        "results/library/{kind}",
+    output:
+        "results/library/{kind}.png",
+    params:
+        shown=12,
+    log:
+        "logs/library_sheet/{kind}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/library_sheet.py"

@@ -96,8 +96,9 @@ def _add_container(parts, v, bottom, walls, side_walls):
 
 
 def _arch(parts, rng, v, d, top, radius):
-    """One handle from rim to rim arched over the top: across x (round) or y (rect)."""
-    reach = (d.plan[1] if v["shape"] == "round" else d.plan[1]) - d.wall / 2
+    """One handle from rim to rim arched over the top: across x (round, from the top
+    radius) or y (rect, from the long walls)."""
+    reach = d.plan[1] - d.wall / 2
     plane = "xz" if v["shape"] == "round" else "yz"
     path = arc_points((0, 0, top), (reach, rng.uniform(0.12, 0.3)), np.pi, 0.0, plane, 24)
     parts.add("handle", "grasping", tube(path, radius, 12))
@@ -107,7 +108,7 @@ def _side_loops(parts, rng, v, d, z0, radius):
     """A loop handle on the outside of the wall at each side (+-x), normal to the wall."""
     zf, z1 = z0 + d.floor, z0 + d.h
     span = rng.uniform(0.04, 0.07)
-    zc = z1 - rng.uniform(0.25, 0.45) * d.h
+    zc = min(z1 - rng.uniform(0.25, 0.45) * d.h, z1 - span / 2 - radius - 0.01)
     lo, hi = zc - span / 2, zc + span / 2
     if v["shape"] == "round":
         r0, r1 = d.plan

@@ -23,8 +23,15 @@ from __future__ import annotations
 import numpy as np
 
 from .furniture_parts import PartList
-from .storage_parts import (LEG_STYLES, Case, add_base, add_shell, add_zone, base_height,
-                            split_columns)
+from .storage_parts import (
+    LEG_STYLES,
+    Case,
+    add_base,
+    add_shell,
+    add_zone,
+    base_height,
+    split_columns,
+)
 
 FRONTS = ("doors", "drawers", "doors_drawers")
 BASES = ("kick", "plinth", "legs")

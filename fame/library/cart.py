@@ -25,12 +25,17 @@ from __future__ import annotations
 
 from types import SimpleNamespace
 
-import numpy as np
-
 from .furniture_parts import PartList, mirror_x, union
 from .primitives import box, wheel
-from .storage_parts import (even_heights, fork_caster, fork_height, j_hook, open_box,
-                            push_handle, wire_box)
+from .storage_parts import (
+    even_heights,
+    fork_caster,
+    fork_height,
+    j_hook,
+    open_box,
+    push_handle,
+    wire_box,
+)
 
 WHEELS = ("casters4", "axle_casters", "tricycle")
 TOPS = ("wire", "tub", "board")

@@ -95,7 +95,7 @@ def _rack(parts, rng, v):
     parts.add_group("leg", "support", [mirror_x(foot), foot], "legs")
     parts.add_group("pole", None, [mirror_x(pole), pole], "poles")
     rh = rng.uniform(0.03, 0.05)
-    z_rail = height - rng.uniform(0.0, 0.1)
+    z_rail = height - rng.uniform(0.06, 0.12) if v["hat_shelf"] else height - rng.uniform(0.0, 0.1)
     parts.add("rail", None, box((-x, -p / 2, z_rail - rh), (x, p / 2, z_rail)))
     count = int(rng.integers(3, 7))
     rise = rng.uniform(0.05, 0.08)

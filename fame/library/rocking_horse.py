@@ -22,8 +22,16 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from .furniture_parts import (SINK, PartList, hull, mirror_x, rocker, rocker_half_angle,
-                              rocker_top, union)
+from .furniture_parts import (
+    SINK,
+    PartList,
+    hull,
+    mirror_x,
+    rocker,
+    rocker_half_angle,
+    rocker_top,
+    union,
+)
 from .primitives import box, capsule, cylinder
 from .storage_parts import bent_plate, loft
 
@@ -53,6 +61,8 @@ def _dims(rng, v):
         d.top, d.zb = d.cz + d.rb, d.cz - d.rb
         d.flat = seg / 2
         d.half_w = d.rb
+    # rockers flat enough that their ends stay under the body
+    d.R = max(d.R, d.reach ** 2 / (2 * (d.zb - 0.06)))
     return d
 
 
@@ -154,7 +164,7 @@ def _rocker_x(d, v, rng):
     if v["mount"] == "direct":
         if v["body"] == "capsule":
             d.wr = min(d.wr, 0.03)
-        return d.half_w * rng.uniform(0.45, 0.6)
+        return d.half_w * rng.uniform(0.4, 0.55)
     return rng.uniform(0.16, 0.22)
 
 
@@ -186,9 +196,11 @@ def _board_rockers(parts, d, v, xr):
     arc = d.R - np.sqrt(d.R ** 2 - ys ** 2)
     boards = []
     for sx in (-1, 1):
+        xs = sx * xr + np.array([-0.5, 0.0, 0.5]) * d.wr
+        z0, zm, z1 = _surface(d, v, xs, False)
+        sag = (z0 + z1) / 2 - zm  # the flat top's chord lies this far inside a round body
         pts = []
-        for x in (sx * xr - d.wr / 2, sx * xr + d.wr / 2):
-            z_top = float(_surface(d, v, np.array([x]), False)[0])
+        for x, z_top in ((xs[0], z0 - sag / 2), (xs[2], z1 - sag / 2)):
             pts += [(x, y, z) for y, z in zip(ys, arc)]
             pts += [(x, -d.flat, z_top), (x, d.flat, z_top)]
         boards.append(hull(pts))

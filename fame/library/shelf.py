@@ -28,8 +28,15 @@ import numpy as np
 
 from .furniture_parts import PartList, hull, mirror_x
 from .primitives import box
-from .storage_parts import (Case, add_base, add_shell, add_zone, base_height, even_heights,
-                            split_columns)
+from .storage_parts import (
+    Case,
+    add_base,
+    add_shell,
+    add_zone,
+    base_height,
+    even_heights,
+    split_columns,
+)
 
 TYPES = ("bookcase", "frame", "ladder", "low")
 BASES = ("kick", "floor", "legs")
@@ -63,8 +70,9 @@ def _bookcase(parts, rng, v):
     n = v["boards"]
     cols = {"none": 1, "rows": 1, "columns": int(rng.integers(2, 4))}[v["dividers"]]
     t = rng.uniform(0.016, 0.025)
+    gap = rng.uniform(0.26, 0.36)
     z0 = base_height(rng, v["base"])
-    gap = min(rng.uniform(0.26, 0.36), (2.05 - z0 - (n + 2) * t) / (n + 1))
+    gap = min(gap, (2.05 - z0 - (n + 2) * t) / (n + 1))  # at most about 2 m tall
     case = Case(W=cols * rng.uniform(0.4, 0.5) if cols > 1 else rng.uniform(0.6, 0.95),
                 D=rng.uniform(0.25, 0.4), z0=z0, H=(n + 1) * gap + (n + 2) * t, t=t,
                 back=rng.uniform(0.01, 0.014) if v["back"] else 0.0)

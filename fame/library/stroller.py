@@ -27,8 +27,15 @@ import numpy as np
 
 from .furniture_parts import PartList, mirror_x, union
 from .primitives import box, cylinder, wheel
-from .storage_parts import (bent_plate, fork_caster, fork_height, open_box, push_handle,
-                            rounded, tube)
+from .storage_parts import (
+    bent_plate,
+    fork_caster,
+    fork_height,
+    open_box,
+    push_handle,
+    rounded,
+    tube,
+)
 
 
 def _variant(rng):
@@ -87,13 +94,9 @@ def _frame(d):
     sides = []
     for sx in (-1, 1):
         x = sx * d.fx
-
-        def p3(yz):
-            return (x, yz[0], yz[1])
-
-        rear = [p3((d.yr, d.rr + d.ar)), p3(a1), p3(h0), p3((d.yh, d.zh))]
-        front = [p3((d.yf, d.z_ft)), p3(f1), p3(j)]
-        tubes = [tube(rounded(rear, 0.03), d.tr), tube(rounded(front, 0.03), d.tr)]
+        rear = [(d.yr, d.rr + d.ar), a1, h0, (d.yh, d.zh)]
+        front = [(d.yf, d.z_ft), f1, j]
+        tubes = [tube(rounded([(x, y, z) for y, z in leg], 0.03), d.tr) for leg in (rear, front)]
         for z in (d.z_rail, d.z_low):
             y0, y1 = _rail_span(d, z)
             tubes.append(tube([(x, y0, z), (x, y1, z)], d.tr))

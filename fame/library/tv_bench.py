@@ -22,8 +22,15 @@ from __future__ import annotations
 import numpy as np
 
 from .furniture_parts import PartList
-from .storage_parts import (LEG_STYLES, Case, add_base, add_shell, add_zone, base_height,
-                            split_columns)
+from .storage_parts import (
+    LEG_STYLES,
+    Case,
+    add_base,
+    add_shell,
+    add_zone,
+    base_height,
+    split_columns,
+)
 
 LAYOUTS = ("open", "drawers", "doors", "mixed")
 CELLS = ("open", "drawers", "doors")
