@@ -1,4 +1,9 @@
-"""Geometric checks shared by the library tests: parts touch, none pierce deeply."""
+"""Geometric checks shared by the library tests: parts touch, none pierce deeply.
+
+:class:`Library` draws the shapes of the test library once and keeps them, with
+their touch graphs, for every test module (see the ``library`` fixture in
+``conftest.py``).
+"""
 
 from __future__ import annotations
 
@@ -46,6 +51,11 @@ def touch_graph(shape):
     meshes = {pid: shape.part_mesh(pid) for pid in shape.part_ids}
     pts = {pid: dense_points(m) for pid, m in meshes.items()}
     trees = {pid: cKDTree(p) for pid, p in pts.items()}
+
+    def reaches(a, b):
+        """Whether samples of part a come within TOUCH of part b's surface."""
+        return _min_distance(_near_box(pts[a], meshes[b], TOUCH), trees[b], meshes[b]) < TOUCH
+
     g = nx.Graph()
     g.add_nodes_from(shape.part_ids)
     for a, b in itertools.combinations(shape.part_ids, 2):
@@ -53,9 +63,7 @@ def touch_graph(shape):
         hi = np.minimum(meshes[a].bounds[1], meshes[b].bounds[1]) + TOUCH
         if (lo > hi).any():
             continue
-        d = min(_min_distance(_near_box(pts[a], meshes[b], TOUCH), trees[b], meshes[b]),
-                _min_distance(_near_box(pts[b], meshes[a], TOUCH), trees[a], meshes[a]))
-        if d < TOUCH:
+        if reaches(a, b) or reaches(b, a):  # b to a is measured only when a misses b
             g.add_edge(a, b)
     return g
 
@@ -65,13 +73,16 @@ def deep_overlaps(shape):
     import trimesh
 
     meshes = {pid: shape.part_mesh(pid) for pid in shape.part_ids}
+    samples = {}  # the samples of a part, drawn once (with a fixed seed they are the same)
     bad = []
     for a, b in itertools.permutations(shape.part_ids, 2):
         lo = np.maximum(meshes[a].bounds[0], meshes[b].bounds[0])
         hi = np.minimum(meshes[a].bounds[1], meshes[b].bounds[1])
         if (lo >= hi).any():
             continue
-        pts = dense_points(meshes[a], 1500)
+        if a not in samples:
+            samples[a] = dense_points(meshes[a], 1500)
+        pts = samples[a]
         pts = pts[((pts > lo) & (pts < hi)).all(axis=1)]
         if len(pts) == 0:
             continue
@@ -81,3 +92,28 @@ def deep_overlaps(shape):
             if dist.max() > DEEP:
                 bad.append((a, b, float(dist.max())))
     return bad
+
+
+class Library(dict):
+    """The shapes ``generate(kind, 0, index)`` keyed by ``(kind, index)``, each drawn once.
+
+    A shape is drawn on first look-up and kept; so is its :func:`touch_graph`.
+    The tests only read the shapes and graphs they are given.
+    """
+
+    def __init__(self):
+        super().__init__()
+        self._graphs = {}
+
+    def __missing__(self, key):
+        from fame.library import generate
+
+        kind, index = key
+        shape = self[key] = generate(kind, 0, index)
+        return shape
+
+    def touch_graph(self, kind, index):
+        """The :func:`touch_graph` of shape ``(kind, index)``, computed once."""
+        if (kind, index) not in self._graphs:
+            self._graphs[kind, index] = touch_graph(self[kind, index])
+        return self._graphs[kind, index]

@@ -6,9 +6,9 @@ from fame.library.primitives import box, cylinder
 from fame.shape import Part, Shape
 
 
-def simple_chair(shape_id="simple_chair"):
-    """A six-part chair: seat, back, four legs (symmetric), all touching."""
-    parts = [Part(0, "seat", "sitting"), Part(1, "back", "leaning")]
+def simple_chair(shape_id="simple_chair", back_label="leaning"):
+    """A six-part chair: seat, back (``back_label``), four legs (symmetric), all touching."""
+    parts = [Part(0, "seat", "sitting"), Part(1, "back", back_label)]
     meshes = [box([-0.22, -0.22, 0.42], [0.22, 0.22, 0.46]),
               box([-0.22, 0.19, 0.46], [0.22, 0.22, 0.9])]
     for i, (x, y) in enumerate([(-0.19, -0.19), (0.19, -0.19), (-0.19, 0.19), (0.19, 0.19)]):

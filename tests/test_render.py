@@ -7,11 +7,11 @@ import json
 import numpy as np
 import pytest
 from PIL import Image
+from shapes import simple_chair, simple_table
 
 from fame import render
 from fame.errors import FameError
-from fame.library.primitives import box, cylinder
-from fame.shape import Part, Shape, save_shape
+from fame.shape import save_shape
 from fame.vocab import LABELS
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -20,23 +20,12 @@ WHITE = np.array([255, 255, 255])
 
 def labelled_chair(shape_id="chair_test", back_label=None):
     """Box seat (sitting), cylinder legs (support), box back (``back_label``)."""
-    parts = [Part(0, "seat", "sitting"), Part(1, "back", back_label)]
-    meshes = [box([-0.22, -0.22, 0.42], [0.22, 0.22, 0.46]),
-              box([-0.22, 0.19, 0.46], [0.22, 0.22, 0.9])]
-    for i, (x, y) in enumerate([(-0.19, -0.19), (0.19, -0.19), (-0.19, 0.19), (0.19, 0.19)]):
-        parts.append(Part(2 + i, "leg", "support", "legs"))
-        meshes.append(cylinder([x, y, 0], [x, y, 0.42], 0.02))
-    return Shape.from_part_meshes(shape_id, ["chair"], parts, meshes)
+    return simple_chair(shape_id, back_label)
 
 
 def labelled_table(shape_id="table_test"):
     """A top (placement) on four box legs (support)."""
-    parts = [Part(0, "top", "placement")]
-    meshes = [box([-0.6, -0.4, 0.72], [0.6, 0.4, 0.75])]
-    for i, (x, y) in enumerate([(-0.55, -0.35), (0.55, -0.35), (-0.55, 0.35), (0.55, 0.35)]):
-        parts.append(Part(1 + i, "leg", "support", "legs"))
-        meshes.append(box([x - 0.025, y - 0.025, 0], [x + 0.025, y + 0.025, 0.72]))
-    return Shape.from_part_meshes(shape_id, ["table"], parts, meshes)
+    return simple_table(shape_id)
 
 
 def read_png(path) -> np.ndarray:
