@@ -1,0 +1,104 @@
+"""Point-level properties of a shape, or of any subset of its parts.
+
+Local-shape properties (linearity, planarity, sphericity from the covariance of
+each point's nearest neighbours *within its own part*) and the normal's
+direction are computed once per shape; they do not change when other parts are
+removed, so a partial shape only re-normalises its height and radial distance.
+Every property lies in [0, 1], so histograms share fixed bins.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+#: Names of the per-point properties, in column order.
+NAMES = ("height", "normal_up", "linearity", "planarity", "sphericity", "radial")
+
+#: Neighbours used for the local shape of each point.
+NEIGHBOURS = 12
+
+
+def local_shape(points, k=NEIGHBOURS):
+    """Linearity, planarity and sphericity of every point from its ``k`` neighbours.
+
+    Parameters
+    ----------
+    points : (n, 3) float
+        Points of one part.
+
+    Returns
+    -------
+    (n, 3) float
+        Columns (λ1 − λ2)/λ1, (λ2 − λ3)/λ1, λ3/λ1 of the local covariance.
+    """
+    n = len(points)
+    if n < 3:
+        return np.tile([0.0, 0.0, 1.0], (n, 1))
+    k = min(k, n)
+    _, idx = cKDTree(points).query(points, k)
+    nb = points[idx] - points[idx].mean(axis=1, keepdims=True)
+    cov = np.einsum("nki,nkj->nij", nb, nb) / k
+    lam = np.linalg.eigvalsh(cov)[:, ::-1].clip(min=0)  # descending
+    top = np.maximum(lam[:, 0], 1e-18)
+    return np.stack([(lam[:, 0] - lam[:, 1]) / top, (lam[:, 1] - lam[:, 2]) / top,
+                     lam[:, 2] / top], axis=1)
+
+
+@dataclass
+class ShapeProperties:
+    """Properties of a sampled shape that do not depend on which parts are kept.
+
+    Attributes
+    ----------
+    points : (n, 3) float
+    normals : (n, 3) float
+    part : (n,) int
+    fixed : (n, 4) float
+        normal_up, linearity, planarity, sphericity.
+    """
+
+    points: np.ndarray
+    normals: np.ndarray
+    part: np.ndarray
+    fixed: np.ndarray
+
+    @classmethod
+    def from_cloud(cls, cloud) -> "ShapeProperties":
+        """Compute the part-wise properties of a :class:`fame.sampling.PointCloud`."""
+        fixed = np.empty((len(cloud), 4))
+        fixed[:, 0] = (cloud.normals[:, 2] + 1) / 2
+        for pid in np.unique(cloud.part):
+            mask = cloud.part == pid
+            fixed[mask, 1:] = local_shape(cloud.points[mask])
+        return cls(cloud.points, cloud.normals, cloud.part, fixed)
+
+    def mask(self, parts=None) -> np.ndarray:
+        """Boolean mask of the points of ``parts`` (all points if ``None``)."""
+        if parts is None:
+            return np.ones(len(self.points), bool)
+        return np.isin(self.part, list(parts))
+
+    def features(self, parts=None):
+        """Properties of the (partial) shape made of ``parts``.
+
+        Returns
+        -------
+        mask : (n,) bool
+            Which points of the shape are kept.
+        features : (k, 6) float
+            Columns :data:`NAMES` for the kept points; height is relative to the
+            kept points' vertical extent, radial distance (from the vertical axis
+            through their centre) relative to their bounding-box diagonal.
+        """
+        mask = self.mask(parts)
+        pts = self.points[mask]
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        height = (pts[:, 2] - lo[2]) / max(hi[2] - lo[2], 1e-12)
+        diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
+        centre = (lo[:2] + hi[:2]) / 2
+        radial = np.linalg.norm(pts[:, :2] - centre, axis=1) / diag * 2
+        feats = np.column_stack([height, self.fixed[mask], radial.clip(0, 1)])
+        return mask, feats

@@ -1,0 +1,132 @@
+"""Simulated interaction scenes of training shapes: functional patches and spaces.
+
+Hu et al. learn from scenes in which an object is used: a person sits on the
+chair, books stand on the shelf, a hand holds the cart's handle, the floor
+carries the legs. We simulate those interactions on each labelled training
+shape. Every interaction has a *type* (the functionality label it serves, which
+gives the correspondence between patches of different shapes), a *patch* (a
+weight field over the shape's points, summing to 1) and a *functional space*
+(the box the interacting agent occupies, relative to the patch):
+
+================  ==============================================  ===================
+interaction       where the agent touches (weights)                agent's space
+================  ==============================================  ===================
+sitting           upward faces of the seat                         seated body above
+leaning           front (−Y) faces of the back                     torso in front
+lying             upward faces of the mattress                     lying body above
+placement         upward faces of tops and open boards             objects above
+storage           upward faces inside drawers, baskets, bays       the stored goods
+grasping          the handle, all round                            a hand around it
+rolling           the lower quarter of the wheels                  the floor below
+rocking           the lower quarter of the rockers                 the floor below
+hanging           the hooks                                        a hanging coat below
+support           the lower quarter of the floor-standing parts    the floor below
+================  ==============================================  ===================
+
+Spaces are stored in units of the shape's bounding-box diagonal, so they apply
+to shapes of any scale.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..vocab import LABELS
+
+#: How each interaction weighs the points of its parts.
+CONTACT = {
+    "sitting": "up", "lying": "up", "placement": "up", "storage": "up",
+    "leaning": "front", "grasping": "all", "hanging": "all",
+    "rolling": "bottom", "rocking": "bottom", "support": "bottom",
+}
+
+#: The agent's space relative to the patch: (direction, depth as a fraction of the
+#: diagonal). "above": from the patch's top upwards; "front": towards −Y; "below":
+#: under a hook; "none": no space beyond the floor.
+SPACE = {
+    "sitting": ("above", 0.25), "lying": ("above", 0.12), "placement": ("above", 0.06),
+    "storage": ("above", 0.04), "leaning": ("front", 0.15), "grasping": ("around", 0.02),
+    "hanging": ("below", 0.1), "rolling": ("none", 0.0), "rocking": ("none", 0.0),
+    "support": ("none", 0.0),
+}
+
+
+def contact_weights(kind, points, normals):
+    """Unnormalised weights of an interaction on the points of its parts."""
+    if kind == "up":
+        w = normals[:, 2].clip(min=0) ** 2
+        w[normals[:, 2] < 0.7] = 0
+    elif kind == "front":
+        w = (-normals[:, 1]).clip(min=0) ** 2
+        w[-normals[:, 1] < 0.5] = 0
+    elif kind == "bottom":
+        z = points[:, 2]
+        w = (z <= z.min() + 0.25 * max(np.ptp(z), 1e-9)).astype(float)
+    else:
+        w = np.ones(len(points))
+    return w if w.sum() > 0 else np.ones(len(points))
+
+
+def space_box(direction, depth, patch_points, weights, diag):
+    """The agent's box ``(lo, hi)`` next to a patch, in absolute coordinates."""
+    heavy = patch_points[weights >= 0.25 * weights.max()]
+    lo, hi = heavy.min(axis=0), heavy.max(axis=0)
+    inset = 0.15 * (hi - lo)
+    lo, hi = lo + inset, hi - inset
+    gap, reach = 0.01 * diag, depth * diag
+    if direction == "above":
+        return np.r_[lo[:2], hi[2] + gap], np.r_[hi[:2], hi[2] + gap + reach]
+    if direction == "front":
+        return np.r_[lo[0], lo[1] - gap - reach, lo[2]], np.r_[hi[0], lo[1] - gap, hi[2]]
+    if direction == "below":
+        return np.r_[lo[:2], lo[2] - gap - reach], np.r_[hi[:2], lo[2] - gap]
+    if direction == "around":
+        return lo - reach, hi + reach
+    return None
+
+
+def simulate(shape, cloud) -> dict:
+    """The interaction scene of a labelled shape.
+
+    Parameters
+    ----------
+    shape : fame.shape.Shape
+        A training shape whose parts carry functionality labels.
+    cloud : fame.sampling.PointCloud
+        Its sampled points.
+
+    Returns
+    -------
+    dict
+        ``{"id", "interactions": [{"type", "parts", "weights": {point: w}, "space"}]}``;
+        weights are sparse (points with non-zero weight) and sum to 1; ``space``
+        is ``{"lo", "hi"}`` relative to the patch centroid in diagonal units, or null.
+    """
+    diag = float(np.linalg.norm(np.ptp(cloud.points, axis=0)))
+    interactions = []
+    for label in LABELS:
+        parts = [p.id for p in shape.parts if p.label == label]
+        if not parts:
+            continue
+        idx = np.nonzero(np.isin(cloud.part, parts))[0]
+        w = contact_weights(CONTACT[label], cloud.points[idx], cloud.normals[idx])
+        w = w / w.sum()
+        keep = w > 0
+        centroid = w @ cloud.points[idx]
+        box = space_box(*SPACE[label], cloud.points[idx], w, diag)
+        space = None if box is None else {"lo": np.round((box[0] - centroid) / diag, 5).tolist(),
+                                          "hi": np.round((box[1] - centroid) / diag, 5).tolist()}
+        interactions.append({
+            "type": label, "parts": parts,
+            "weights": {int(i): round(float(x), 7) for i, x in zip(idx[keep], w[keep])},
+            "space": space,
+        })
+    return {"format": "fame-scene/1", "id": shape.id, "interactions": interactions}
+
+
+def dense_weights(interaction, n) -> np.ndarray:
+    """An interaction's patch as a dense ``(n,)`` weight field."""
+    w = np.zeros(n)
+    for i, x in interaction["weights"].items():
+        w[int(i)] = x
+    return w

@@ -1,0 +1,126 @@
+"""Learning category functionality models from simulated scenes of training shapes."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..vocab import LABELS
+from .model import (BINARY, BINS, PATCH_SHARE, CategoryModel, binary_descriptor, pair_bins,
+                    pair_sample, unary_onehot)
+from .properties import NAMES, ShapeProperties
+from .scenes import dense_weights
+
+
+@dataclass
+class Example:
+    """One training shape: its categories, properties and true patches."""
+
+    id: str
+    categories: list
+    props: ShapeProperties
+    features: np.ndarray
+    patches: dict  # interaction type -> (n,) weights
+    spaces: dict  # interaction type -> (2, 3) relative box or None
+
+
+def make_example(shape, cloud, scene) -> Example:
+    """Bundle a training shape, its points and its scene."""
+    props = ShapeProperties.from_cloud(cloud)
+    _, feats = props.features()
+    n = len(cloud)
+    patches = {it["type"]: dense_weights(it, n) for it in scene["interactions"]}
+    spaces = {it["type"]: None if it["space"] is None else np.array([it["space"]["lo"],
+                                                                    it["space"]["hi"]])
+              for it in scene["interactions"]}
+    return Example(shape.id, list(shape.categories), props, feats, patches, spaces)
+
+
+def _unary(example, t):
+    return (example.patches[t] @ unary_onehot(example.features)).reshape(len(NAMES), BINS)
+
+
+def _binary(example, ti, tj):
+    pts = example.props.points
+    sample = pair_sample(len(pts))
+    return binary_descriptor(pair_bins(pts, sample), example.patches[ti][sample],
+                             example.patches[tj][sample])
+
+
+def _ratio(ins, types):
+    """Log likelihood ratio tables (m, F * BINS) of patch points against all points."""
+    eps = 1e-3
+    total = sum(unary_onehot(e.features).mean(axis=0) for e in ins)
+    rows = []
+    for t in types:
+        patch = sum(e.patches[t] @ unary_onehot(e.features) for e in ins if t in e.patches)
+        p = (patch.reshape(len(NAMES), BINS) + eps)
+        q = (total.reshape(len(NAMES), BINS) + eps)
+        rows.append(np.log((p / p.sum(1, keepdims=True)) / (q / q.sum(1, keepdims=True))).ravel())
+    return np.array(rows)
+
+
+def _spaces(ins, types):
+    out = np.full((len(types), 2, 3), np.nan)
+    for i, t in enumerate(types):
+        boxes = [e.spaces[t] for e in ins if e.spaces.get(t) is not None]
+        if boxes:
+            out[i] = np.median(np.stack(boxes), axis=0)
+    return out
+
+
+def _fisher(terms, inside):
+    """Relevance weights: how well each property separates inside from outside shapes."""
+    a, b = terms[inside], terms[~inside]
+    gap = (b.mean(axis=0) - a.mean(axis=0)) / (a.std(axis=0) + b.std(axis=0) + 1e-6)
+    w = gap.clip(min=0.05)
+    return w / w.sum()
+
+
+def train_category(category, examples, log=None) -> CategoryModel:
+    """Learn the model of one category from all training examples.
+
+    Proto-patches are the interaction types seen on at least :data:`PATCH_SHARE`
+    of the category's shapes. Ω is learned from every example (inside and
+    outside the category), and the normalisation distributions are the scores
+    of all examples under the learned Ω, each inside shape scored with itself
+    left out of the nearest-neighbour search.
+    """
+    ins = [e for e in examples if category in e.categories]
+    if not ins:
+        from ..errors import FameError
+
+        raise FameError(f"no training shapes of category {category!r}")
+    types = [t for t in LABELS if sum(t in e.patches for e in ins) >= PATCH_SHARE * len(ins)]
+    rows_u = {t: [e for e in ins if t in e.patches] for t in types}
+    unary = [np.stack([_unary(e, t) for e in rows_u[t]]) for t in types]
+    binary, rows_b = {}, {}
+    for i in range(len(types)):
+        for j in range(i + 1, len(types)):
+            rows = [e for e in ins if types[i] in e.patches and types[j] in e.patches]
+            if rows:
+                binary[i, j] = np.stack([_binary(e, types[i], types[j]) for e in rows])
+                rows_b[i, j] = rows
+    model = CategoryModel(category, types, unary, binary, _ratio(ins, types),
+                          np.full(len(NAMES) + len(BINARY), 1 / (len(NAMES) + len(BINARY))),
+                          _spaces(ins, types))
+
+    def leave_out(e):
+        ex = {("u", i): rows_u[t].index(e) for i, t in enumerate(types) if e in rows_u[t]}
+        ex.update({("b", i, j): rows.index(e) for (i, j), rows in rows_b.items() if e in rows})
+        return ex
+
+    def evaluate_all():
+        return [model.evaluate(e.features, e.props.points, leave_out(e)) for e in examples]
+
+    inside = np.array([category in e.categories for e in examples])
+    evals = evaluate_all()
+    model.alpha = _fisher(np.array([np.r_[v.unary_terms, v.binary_terms] for v in evals]), inside)
+    scores = np.array([v.score for v in evaluate_all()])
+    model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
+    if log:
+        log(f"{category}: {len(ins)} shapes, proto-patches {types}, "
+            f"inside median {np.median(model.inside):.3f}, outside median "
+            f"{np.median(model.outside):.3f}")
+    return model
