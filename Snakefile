@@ -20,6 +20,7 @@ validate(config, "schemas/config.schema.yaml")
 include: "rules/common.smk"
 include: "rules/library.smk"
 include: "rules/preprocess.smk"
+include: "rules/models.smk"
 
 
 rule all:
@@ -27,3 +28,4 @@ rule all:
     input:
         library_targets(),
         shape_targets(),
+        model_targets(),

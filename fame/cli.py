@@ -80,6 +80,50 @@ def cmd_inspect(args):
                      indent=1))
 
 
+def _shape_properties(path):
+    """A shape, its analysis points and their properties (default sampling)."""
+    from .functionality.properties import ShapeProperties
+    from .preprocess import PreprocessParams, sample
+    from .shape import load_shape
+
+    shape = load_shape(path)
+    return shape, ShapeProperties.from_cloud(sample(shape, PreprocessParams()))
+
+
+def _parse_parts(text, shape):
+    """Part ids from ``0,3,4``, checked against the shape."""
+    try:
+        parts = sorted({int(t) for t in text.split(",") if t.strip()})
+    except ValueError:
+        raise FameError(f"--parts expects comma-separated part ids, got {text!r}") from None
+    unknown = sorted(set(parts) - set(shape.part_ids))
+    if unknown or not parts:
+        raise FameError(f"--parts {text!r}: unknown part ids {unknown}; the shape has "
+                        f"{shape.part_ids}")
+    return parts
+
+
+def cmd_score(args):
+    from .functionality.scoring import load_models, score_shape
+
+    models = load_models(args.models)
+    shape, props = _shape_properties(args.shape)
+    parts = _parse_parts(args.parts, shape) if args.parts else None
+    result = {"id": shape.id, **score_shape(models, props, parts, shape.part_ids)}
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
+def cmd_label(args):
+    from .functionality.scoring import best_category, label_parts, load_models, score_shape
+
+    models = load_models(args.models)
+    shape, props = _shape_properties(args.shape)
+    known = [c for c in shape.categories if c in models]
+    category = known[0] if known else best_category(score_shape(models, props))
+    result = {"id": shape.id, **label_parts(models[category], props, shape.parts)}
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
 def cmd_bench(args):
     from . import bench
 
@@ -141,6 +185,19 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("inspect", help="print a shape's part graph and bounds")
     s.add_argument("shape")
     s.set_defaults(func=cmd_inspect)
+
+    s = sub.add_parser("score", help="category scores of a shape or partial shape")
+    s.add_argument("shape")
+    s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
+    s.add_argument("--parts", default=None, help="score only these parts, e.g. 0,3,4")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_score)
+
+    s = sub.add_parser("label", help="functionality labels of a shape's parts")
+    s.add_argument("shape")
+    s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_label)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess"])

@@ -2,9 +2,13 @@
 from pathlib import Path
 
 
+from fame.vocab import CATEGORIES
+
 PARENT_IDS = sorted(p.stem for p in Path(config["parents"]).glob("*.json"))
 INPUTS = {entry["id"]: entry for entry in config["inputs"]}
 SHAPE_IDS = PARENT_IDS + sorted(INPUTS)
+# Categories with a functionality model: the configured library kinds that are categories.
+MODEL_CATEGORIES = [k for k in config["library"]["kinds"] if k in CATEGORIES]
 
 overlap = set(PARENT_IDS) & set(INPUTS)
 if overlap:
@@ -37,3 +41,10 @@ def shape_targets():
         id=SHAPE_IDS,
         artefact=["points.ply", "contacts.json", "groups.json"],
     )
+
+
+def model_targets():
+    """The functionality models and their normalisation table."""
+    return expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
+        "results/models/normalization.json"
+    ]

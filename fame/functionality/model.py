@@ -24,11 +24,13 @@ from .properties import NAMES
 #: Histogram bins per property.
 BINS = 8
 #: Binary properties: relative height of point pairs, their horizontal distance.
-BINARY = ("delta_height", "horizontal_distance")
+BINARY = ("delta_height", "horizontal_distance", "delta_lateral", "delta_depth")
 #: Points sub-sampled for binary descriptors.
-PAIR_SAMPLES = 96
+PAIR_SAMPLES = 64
 #: Refinement steps and step size of the exponentiated gradient.
 STEPS, STEP_SIZE = 8, 0.5
+#: Temperature of the initial prediction: higher spreads a patch more evenly.
+TEMPERATURE = 2.0
 #: Share of training shapes of a category that must show an interaction for it
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
@@ -50,26 +52,28 @@ def pair_sample(n, count=PAIR_SAMPLES):
     return np.unique(np.linspace(0, n - 1, min(n, count)).astype(int))
 
 
-def pair_bins(points, sample):
-    """Bin indices ``(2, s, s)`` of the binary properties of the sampled point pairs."""
+def pair_onehot(points, sample):
+    """One-hot bins ``(s * s, len(BINARY) * BINS)`` of the binary properties of sampled pairs."""
     p = points[sample]
     lo, hi = points.min(axis=0), points.max(axis=0)
     height = max(hi[2] - lo[2], 1e-12)
     diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
     dz = (p[None, :, 2] - p[:, None, 2]) / height  # in [-1, 1]
-    dxy = np.linalg.norm(p[None, :, :2] - p[:, None, :2], axis=2) / diag
-    b0 = np.minimum(((dz + 1) / 2 * BINS).astype(int), BINS - 1)
-    b1 = np.minimum((dxy.clip(0, 1) * BINS).astype(int), BINS - 1)
-    return np.stack([b0, b1])
+    delta = np.abs(p[None, :, :2] - p[:, None, :2]) / diag
+    values = np.stack([(dz + 1) / 2, np.linalg.norm(delta, axis=2), delta[..., 0],
+                       delta[..., 1]], axis=-1).reshape(-1, len(BINARY))
+    bins = np.minimum((values.clip(0, 1) * BINS).astype(int), BINS - 1)
+    onehot = np.zeros((len(values), len(BINARY) * BINS))
+    np.put_along_axis(onehot, bins + np.arange(len(BINARY)) * BINS, 1.0, axis=1)
+    return onehot
 
 
-def binary_descriptor(bins, wi, wj):
-    """Histograms ``(2, BINS)`` of the binary properties between two sampled patches."""
+def binary_descriptor(onehot, wi, wj):
+    """Histograms ``(len(BINARY), BINS)`` of the binary properties between two patches."""
     si, sj = wi.sum(), wj.sum()
     if si <= 0 or sj <= 0:
-        return np.zeros((2, BINS))
-    outer = np.outer(wi / si, wj / sj).ravel()
-    return np.stack([np.bincount(b.ravel(), weights=outer, minlength=BINS) for b in bins])
+        return np.zeros((len(BINARY), BINS))
+    return (np.outer(wi / si, wj / sj).ravel() @ onehot).reshape(len(BINARY), BINS)
 
 
 @dataclass
@@ -84,7 +88,7 @@ class Evaluation:
         Patch weights on the kept points.
     unary_terms : (F,) float
         Mean unary distance per property (before Ω).
-    binary_terms : (2,) float
+    binary_terms : (len(BINARY),) float
         Mean binary distance per property (before Ω).
     """
 
@@ -106,10 +110,10 @@ class CategoryModel:
     unary : list of (t, F, BINS) float
         Training unary descriptors per proto-patch.
     binary : dict
-        ``(i, j) -> (t, 2, BINS)`` training binary descriptors per proto-patch pair.
+        ``(i, j) -> (t, len(BINARY), BINS)`` training binary descriptors per pair.
     ratio : (m, F * BINS) float
         Log likelihood ratio of each property bin for each proto-patch.
-    alpha : (F + 2,) float
+    alpha : (F + len(BINARY),) float
         Relevance weights Ω of the unary then binary properties, summing to 1.
     spaces : (m, 2, 3) float
         Median functional space per proto-patch relative to its centroid, in
@@ -131,7 +135,7 @@ class CategoryModel:
     # ----------------------------------------------------------------- scoring
     def predict_initial(self, onehot):
         """Initial patch weights ``(k, m)`` from the per-proto-patch likelihood ratios."""
-        logits = onehot @ self.ratio.T
+        logits = onehot @ self.ratio.T / TEMPERATURE
         logits -= logits.max(axis=0, keepdims=True)
         w = np.exp(logits)
         return w / w.sum(axis=0, keepdims=True)
@@ -163,7 +167,8 @@ class CategoryModel:
         onehot = unary_onehot(features)
         W = self.predict_initial(onehot)
         sample = pair_sample(len(points))
-        bins = pair_bins(points, sample)
+        pairs_onehot = pair_onehot(points, sample)
+        s = len(sample)
         au, ab = self.alpha[:nf], self.alpha[nf:]
         pairs = list(self.binary)
         for step in range(STEPS + 1):
@@ -178,14 +183,15 @@ class CategoryModel:
             bterms = np.zeros(len(BINARY))
             for i, j in pairs:
                 wi, wj = W[sample, i], W[sample, j]
-                D = binary_descriptor(bins, wi, wj)
+                D = binary_descriptor(pairs_onehot, wi, wj)
                 N = self._nearest(self.binary[i, j], D, exclude.get(("b", i, j)))
                 diff = D - N
                 bterms += (diff ** 2).sum(axis=1) / 2
-                g = 2 * ab[:, None] * diff / len(pairs)
+                g = (2 * ab[:, None] * diff / len(pairs)).ravel()
                 si, sj = max(wi.sum(), 1e-12), max(wj.sum(), 1e-12)
-                grad[sample, i] += sum(g[k][bins[k]] @ (wj / sj) for k in range(2)) / si
-                grad[sample, j] += sum(g[k][bins[k]].T @ (wi / si) for k in range(2)) / sj
+                G = (pairs_onehot @ g).reshape(s, s)  # d(distance)/d(pair weight)
+                grad[sample, i] += G @ (wj / sj) / si
+                grad[sample, j] += G.T @ (wi / si) / sj
             if step == STEPS:
                 break
             scale = np.abs(grad).max(axis=0, keepdims=True) + 1e-12

@@ -15,7 +15,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 #: Names of the per-point properties, in column order.
-NAMES = ("height", "normal_up", "linearity", "planarity", "sphericity", "radial")
+NAMES = ("height", "normal_up", "linearity", "planarity", "sphericity", "radial", "lateral",
+         "depth")
 
 #: Neighbours used for the local shape of each point.
 NEIGHBOURS = 12
@@ -90,8 +91,9 @@ class ShapeProperties:
             Which points of the shape are kept.
         features : (k, 6) float
             Columns :data:`NAMES` for the kept points; height is relative to the
-            kept points' vertical extent, radial distance (from the vertical axis
-            through their centre) relative to their bounding-box diagonal.
+            kept points' vertical extent; radial, lateral (|x|) and depth (|y|)
+            distances from the vertical axis through their centre are relative to
+            half their bounding-box diagonal.
         """
         mask = self.mask(parts)
         pts = self.points[mask]
@@ -99,6 +101,8 @@ class ShapeProperties:
         height = (pts[:, 2] - lo[2]) / max(hi[2] - lo[2], 1e-12)
         diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
         centre = (lo[:2] + hi[:2]) / 2
-        radial = np.linalg.norm(pts[:, :2] - centre, axis=1) / diag * 2
-        feats = np.column_stack([height, self.fixed[mask], radial.clip(0, 1)])
+        offset = np.abs(pts[:, :2] - centre) / diag * 2
+        radial = np.linalg.norm(offset, axis=1)
+        feats = np.column_stack([height, self.fixed[mask], radial.clip(0, 1),
+                                 offset.clip(0, 1)])
         return mask, feats

@@ -130,3 +130,21 @@ def dense_weights(interaction, n) -> np.ndarray:
     for i, x in interaction["weights"].items():
         w[int(i)] = x
     return w
+
+
+def write_scenes(shape_dir, points_dir, out_dir, log=print) -> int:
+    """Simulate and write the scene (``ID.json``) of every shape of a folder."""
+    from pathlib import Path
+
+    from ..atomic import write_json
+    from ..sampling import load_points
+    from ..schemas import validate
+    from ..shape import load_shape
+
+    files = sorted(Path(shape_dir).glob("*.json"))
+    for path in files:
+        scene = simulate(load_shape(path), load_points(Path(points_dir) / f"{path.stem}.points.ply"))
+        validate(scene, "scene")
+        write_json(Path(out_dir) / f"{path.stem}.json", scene)
+        log(f"{scene['id']}: {[it['type'] for it in scene['interactions']]}")
+    return len(files)

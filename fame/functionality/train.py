@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..vocab import LABELS
-from .model import (BINARY, BINS, PATCH_SHARE, CategoryModel, binary_descriptor, pair_bins,
+from .model import (BINARY, BINS, PATCH_SHARE, CategoryModel, binary_descriptor, pair_onehot,
                     pair_sample, unary_onehot)
 from .properties import NAMES, ShapeProperties
 from .scenes import dense_weights
@@ -44,7 +44,7 @@ def _unary(example, t):
 def _binary(example, ti, tj):
     pts = example.props.points
     sample = pair_sample(len(pts))
-    return binary_descriptor(pair_bins(pts, sample), example.patches[ti][sample],
+    return binary_descriptor(pair_onehot(pts, sample), example.patches[ti][sample],
                              example.patches[tj][sample])
 
 
@@ -124,3 +124,60 @@ def train_category(category, examples, log=None) -> CategoryModel:
             f"inside median {np.median(model.inside):.3f}, outside median "
             f"{np.median(model.outside):.3f}")
     return model
+
+
+def load_examples(shape_dirs, points_dirs, scene_dirs, log=None) -> list:
+    """Training examples from matching folders of shapes, points and scenes.
+
+    Parameters
+    ----------
+    shape_dirs, points_dirs, scene_dirs : list of path
+        Per library kind: the shapes (``ID.json``), their ``ID.points.ply`` and
+        their ``ID.json`` scenes, in the same order.
+    """
+    from pathlib import Path
+
+    from ..sampling import load_points
+    from ..schemas import read_json
+    from ..shape import load_shape
+
+    examples = []
+    for sdir, pdir, cdir in zip(shape_dirs, points_dirs, scene_dirs, strict=True):
+        for path in sorted(Path(sdir).glob("*.json")):
+            shape = load_shape(path)
+            cloud = load_points(Path(pdir) / f"{path.stem}.points.ply")
+            scene = read_json(Path(cdir) / f"{path.stem}.json", "scene")
+            examples.append(make_example(shape, cloud, scene))
+    if log:
+        log(f"{len(examples)} training shapes")
+    return examples
+
+
+def model_summary(model) -> dict:
+    """A JSON summary of a model: proto-patches, Ω and the score distributions."""
+    from .model import BINARY
+
+    names = list(NAMES) + [f"binary:{b}" for b in BINARY]
+    return {
+        "format": "fame-model-summary/1",
+        "category": model.category,
+        "proto_patches": model.patch_types,
+        "training_patches": [int(len(u)) for u in model.unary],
+        "alpha": dict(zip(names, np.round(model.alpha, 5).tolist())),
+        "inside_scores": np.round(model.inside, 5).tolist(),
+        "outside_scores": np.round(model.outside, 5).tolist(),
+    }
+
+
+def normalization_table(summary_paths) -> dict:
+    """The normalisation distributions D1 (inside) and D2 (outside) of every model."""
+    from ..schemas import read_json
+
+    table = {}
+    for path in summary_paths:
+        s = read_json(path)
+        n1, n2 = len(s["inside_scores"]), len(s["outside_scores"])
+        table[s["category"]] = {"inside": s["inside_scores"], "outside": s["outside_scores"],
+                                "w_inside": n1 / max(n1 + n2, 1),
+                                "w_outside": n2 / max(n1 + n2, 1)}
+    return {"format": "fame-normalization/1", "categories": table}

@@ -1,0 +1,134 @@
+"""Scoring shapes and partial shapes with the category models, and labelling parts.
+
+Models live in a folder as ``CATEGORY.npz`` (see :mod:`.model`); this module
+loads them and turns their evaluations into the JSON that ``fame score`` and
+``fame label`` print and the workflow stores.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import FameError
+from .model import load_model
+
+#: A part is labelled when a patch's weight sum on it reaches this share of the
+#: patch's largest per-part sum (the thesis's 0.5, taken relative so that a patch
+#: spread over symmetric parts, such as four legs, labels all of them).
+LABEL_THRESHOLD = 0.5
+#: ... and at least this absolute share of the patch's weight.
+LABEL_MINIMUM = 0.05
+
+
+def load_models(directory) -> dict:
+    """Load every ``CATEGORY.npz`` of a folder, keyed by category.
+
+    Raises
+    ------
+    FameError
+        If the folder is missing or holds no model.
+    """
+    directory = Path(directory)
+    if not directory.is_dir():
+        raise FameError("models folder not found", directory)
+    models = {p.stem: load_model(p) for p in sorted(directory.glob("*.npz"))}
+    if not models:
+        raise FameError("no models (CATEGORY.npz) in folder", directory)
+    return models
+
+
+def patch_part_sums(W, part_ids, kept_part):
+    """Per proto-patch, the sum of its weights on each part: ``{part: sum}`` lists."""
+    return [{int(p): round(float(W[kept_part == p, i].sum()), 4) for p in part_ids}
+            for i in range(W.shape[1])]
+
+
+def score_category(model, props, parts=None) -> dict:
+    """Score a (partial) shape with one model.
+
+    Parameters
+    ----------
+    model : fame.functionality.model.CategoryModel
+    props : fame.functionality.properties.ShapeProperties
+    parts : list of int, optional
+        Parts to keep (the whole shape if ``None``).
+    """
+    mask, feats = props.features(parts)
+    ev = model.evaluate(feats, props.points[mask])
+    kept_part = props.part[mask]
+    part_ids = sorted(set(kept_part.tolist()))
+    free = model.space_free(ev.W, props.points[mask])
+    return {
+        "raw": round(ev.score, 5),
+        "normalised": round(model.normalise(ev.score), 5),
+        "space_free": all(free),
+        "patches": [{"type": t, "space_free": f, "part_weights": s}
+                    for t, f, s in zip(model.patch_types, free,
+                                       patch_part_sums(ev.W, part_ids, kept_part))],
+    }
+
+
+def score_shape(models, props, parts=None, part_ids=None) -> dict:
+    """Scores of a (partial) shape for every category.
+
+    Parameters
+    ----------
+    part_ids : list of int, optional
+        All part ids of the shape, to report parts that carry no points.
+    """
+    kept = set(np.unique(props.part).tolist()) if parts is None else set(parts)
+    present = set(np.unique(props.part).tolist())
+    empty = sorted(kept - present) if part_ids is None else sorted(
+        (set(part_ids) & kept) - present)
+    if not kept & present:
+        raise FameError(f"none of the parts {sorted(kept)} carries points")
+    keep = None if parts is None else sorted(kept & present)
+    return {"parts": sorted(kept & present), "empty_parts": empty,
+            "categories": {c: score_category(m, props, keep) for c, m in models.items()}}
+
+
+def best_category(scores: dict) -> str:
+    """The category with the highest normalised score."""
+    cats = scores["categories"]
+    return max(sorted(cats), key=lambda c: cats[c]["normalised"])
+
+
+def label_units(parts):
+    """Groups of part ids that are labelled together: symmetry groups, other parts alone."""
+    units = {}
+    for p in parts:
+        units.setdefault(p.symmetry if p.symmetry is not None else ("part", p.id), []).append(p.id)
+    return list(units.values())
+
+
+def label_parts(model, props, parts) -> dict:
+    """Part labels from a model's patches (seed 3.1.3).
+
+    Each part takes the type of the patch with the largest weight sum on it, if
+    that sum reaches :data:`LABEL_THRESHOLD` of the patch's largest sum and
+    :data:`LABEL_MINIMUM` in absolute terms, else it stays unlabeled. Symmetric
+    parts count as one unit (their sums are added), as the thesis keeps them
+    together.
+
+    Parameters
+    ----------
+    parts : list of fame.shape.Part
+        The shape's parts (their ids and symmetry groups).
+    """
+    _, feats = props.features()
+    ev = model.evaluate(feats, props.points)
+    part_ids = [p.id for p in parts]
+    sums = patch_part_sums(ev.W, part_ids, props.part)
+    units = label_units(parts)
+    unit_sums = np.array([[sum(s[p] for p in unit) for s in sums] for unit in units])
+    tops = unit_sums.max(axis=0) if len(units) else np.zeros(len(sums))
+    labels, weights = {}, {}
+    for unit, per in zip(units, unit_sums):
+        best = int(np.argmax(per))
+        ok = per[best] >= LABEL_MINIMUM and per[best] >= LABEL_THRESHOLD * tops[best]
+        for p in unit:
+            labels[int(p)] = model.patch_types[best] if ok else None
+            weights[int(p)] = {t: s[p] for t, s in zip(model.patch_types, sums)}
+    return {"category": model.category, "labels": labels, "weights": weights}

@@ -1,0 +1,46 @@
+# Functionality models (seed 4.1): simulated scenes of the library, one model per category.
+
+
+rule scenes:
+    input:
+        shapes="results/library/{kind}",
+        points="results/preprocess/library/{kind}",
+    output:
+        directory("results/scenes/{kind}"),
+    log:
+        "logs/scenes/{kind}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/scenes.py"
+
+
+rule model:
+    input:
+        shapes=expand("results/library/{kind}", kind=config["library"]["kinds"]),
+        points=expand("results/preprocess/library/{kind}", kind=config["library"]["kinds"]),
+        scenes=expand("results/scenes/{kind}", kind=config["library"]["kinds"]),
+    output:
+        model="results/models/{category}.npz",
+        summary="results/models/{category}.json",
+    wildcard_constraints:
+        category=alternatives(MODEL_CATEGORIES),
+    log:
+        "logs/model/{category}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/model.py"
+
+
+rule normalization:
+    input:
+        expand("results/models/{category}.json", category=MODEL_CATEGORIES),
+    output:
+        "results/models/normalization.json",
+    log:
+        "logs/normalization.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/normalization.py"

@@ -1,0 +1,16 @@
+"""Snakemake adapter: learn the functionality model of one category."""
+from fame.workflow import run
+
+
+def job(smk, log):
+    from fame.atomic import write_json
+    from fame.functionality.model import save_model
+    from fame.functionality.train import load_examples, model_summary, train_category
+
+    examples = load_examples(smk.input.shapes, smk.input.points, smk.input.scenes, log)
+    model = train_category(smk.wildcards.category, examples, log)
+    save_model(model, smk.output.model)
+    write_json(smk.output.summary, model_summary(model))
+
+
+run(snakemake, job)  # noqa: F821
