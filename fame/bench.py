@@ -82,4 +82,39 @@ def bench_preprocess(repeats: int = 5) -> dict:
 
 def run(what: str, repeats: int = 5) -> dict:
     """Run the benchmark ``what``."""
-    return {"preprocess": bench_preprocess}[what](repeats)
+    return {"preprocess": bench_preprocess, "score": bench_score}[what](repeats)
+
+
+def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
+    """Milliseconds to score a 2048-point shape (and a partial shape) with the models.
+
+    Returns
+    -------
+    dict
+        ``one_category_ms`` (median over categories and repeats, whole and
+        partial shapes) and ``all_categories_ms`` (all models on one shape).
+    """
+    from .functionality.evaluation import shape_properties
+    from .functionality.scoring import load_models
+    from .library import generate
+
+    models = load_models(models_dir)
+    shape = generate("chair", 1, 0)
+    props = shape_properties(shape)
+    partial = shape.part_ids[: max(2, len(shape.part_ids) // 2)]
+    one = []
+    for parts in (None, partial):
+        mask, feats = props.features(parts)
+        pts = props.points[mask]
+        for m in models.values():
+            one.append(median_seconds(lambda: m.evaluate(feats, pts), repeats))
+
+    def all_categories():
+        mask, feats = props.features()
+        for m in models.values():
+            m.evaluate(feats, props.points[mask])
+
+    return {"one_category_ms": round(statistics.median(one) * 1000, 2),
+            "one_category_max_ms": round(max(one) * 1000, 2),
+            "all_categories_ms": round(median_seconds(all_categories, repeats) * 1000, 2),
+            "categories": len(models), "points": int(len(props.points)), "repeats": repeats}

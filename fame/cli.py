@@ -134,7 +134,7 @@ def cmd_bench(args):
 def cmd_eval(args):
     from . import evaluate
 
-    result = evaluate.run(args.what, args.data)
+    result = evaluate.run(args.what, args.data, args.models, args.out)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -200,14 +200,17 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_label)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
-    s.add_argument("what", choices=["preprocess"])
+    s.add_argument("what", choices=["preprocess", "score"],
+                   help="score reads the models of results/models (run snakemake first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.add_argument("--repeats", type=int, default=5)
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
-    s.add_argument("what", choices=["contacts"])
-    s.add_argument("--data", default=None, help="folder of models (default: the IKEA real data)")
+    s.add_argument("what", choices=["contacts", "models"])
+    s.add_argument("--data", default=None, help="folder of real models (default: the IKEA data)")
+    s.add_argument("--models", default=None, help="folder of CATEGORY.npz (for `models`)")
+    s.add_argument("--out", default=None, help="folder for the evaluation's PNGs")
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_eval)
     return p

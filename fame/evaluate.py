@@ -48,6 +48,23 @@ def eval_contacts(data=None) -> dict:
             "recovered_share": round(n_rec / max(n_conn, 1), 4), "per_model": rows}
 
 
-def run(what: str, data=None) -> dict:
+def eval_models(models_dir, out_dir=None, data=None) -> dict:
+    """Held-out, hybrid and IKEA evaluation of a folder of category models."""
+    import sys
+
+    from .functionality.evaluation import evaluate_models
+    from .functionality.scoring import load_models
+
+    result = evaluate_models(load_models(models_dir), out_dir, data,
+                             log=lambda line: print(line, file=sys.stderr))
+    result.pop("raw_scores")
+    return result
+
+
+def run(what: str, data=None, models=None, out=None) -> dict:
     """Run the evaluation ``what``."""
-    return {"contacts": eval_contacts}[what](data)
+    if what == "models":
+        if models is None:
+            raise FameError("fame eval models needs --models DIR")
+        return eval_models(models, out, data)
+    return eval_contacts(data)

@@ -46,5 +46,6 @@ def shape_targets():
 def model_targets():
     """The functionality models and their normalisation table."""
     return expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
-        "results/models/normalization.json"
+        "results/models/normalization.json",
+        "results/models/evaluation.json",
     ]

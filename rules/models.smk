@@ -44,3 +44,18 @@ rule normalization:
         "../envs/fame.yaml"
     script:
         "../scripts/normalization.py"
+
+
+rule evaluate_models:
+    input:
+        models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
+    output:
+        report="results/models/evaluation.json",
+        confusion="results/models/confusion.png",
+        distributions="results/models/distributions.png",
+    log:
+        "logs/evaluate_models.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/evaluate_models.py"

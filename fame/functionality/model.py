@@ -264,9 +264,14 @@ def load_model(path) -> CategoryModel:
     version = int(data.get("version", -1))
     if version != VERSION:
         raise FameError(f"model version {version}, expected {VERSION}: retrain the models", path)
+    missing = [k for k in ("category", "patch_types", "ratio", "alpha", "spaces", "inside",
+                           "outside", "properties") if k not in data]
+    m = len(data.get("patch_types", []))
+    missing += [f"unary_{i}" for i in range(m) if f"unary_{i}" not in data]
+    if missing:
+        raise FameError(f"model file lacks {missing}: retrain the models", path)
     if tuple(str(x) for x in data["properties"]) != NAMES:
         raise FameError("model was trained with other point properties: retrain", path)
-    m = len(data["patch_types"])
     binary = {}
     for key, value in data.items():
         if key.startswith("binary_"):

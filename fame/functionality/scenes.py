@@ -118,7 +118,7 @@ def simulate(shape, cloud) -> dict:
                                           "hi": np.round((box[1] - centroid) / diag, 5).tolist()}
         interactions.append({
             "type": label, "parts": parts,
-            "weights": {int(i): round(float(x), 7) for i, x in zip(idx[keep], w[keep])},
+            "weights": {str(int(i)): round(float(x), 7) for i, x in zip(idx[keep], w[keep])},
             "space": space,
         })
     return {"format": "fame-scene/1", "id": shape.id, "interactions": interactions}

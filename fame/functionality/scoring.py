@@ -78,8 +78,8 @@ def score_shape(models, props, parts=None, part_ids=None) -> dict:
     part_ids : list of int, optional
         All part ids of the shape, to report parts that carry no points.
     """
-    kept = set(np.unique(props.part).tolist()) if parts is None else set(parts)
     present = set(np.unique(props.part).tolist())
+    kept = set(parts) if parts is not None else set(part_ids) if part_ids is not None else present
     empty = sorted(kept - present) if part_ids is None else sorted(
         (set(part_ids) & kept) - present)
     if not kept & present:

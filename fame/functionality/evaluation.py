@@ -1,0 +1,226 @@
+"""Evaluation of the category models on shapes they were not trained on.
+
+Held-out procedural shapes (another library seed) give top-1 category accuracy
+by normalised score, a ROC AUC per category, and part-label accuracy against
+the generator's labels; the real IKEA models give a top-1 accuracy under the
+documented category map; procedurally composed two-category hybrids check the
+property partial matching relies on: the parts from one parent score higher for
+that parent's category than the whole hybrid does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..vocab import CATEGORIES
+from .properties import ShapeProperties
+from .scoring import label_parts
+
+
+def roc_auc(positive, negative) -> float:
+    """Area under the ROC curve: P(score of a positive > score of a negative)."""
+    pos, neg = np.asarray(positive, float), np.asarray(negative, float)
+    if len(pos) == 0 or len(neg) == 0:
+        return float("nan")
+    greater = (pos[:, None] > neg[None, :]).mean()
+    ties = (pos[:, None] == neg[None, :]).mean()
+    return float(greater + ties / 2)
+
+
+def shape_properties(shape, points=2048, seed=0):
+    """Properties of a shape's default analysis points."""
+    from ..sampling import sample_points
+
+    return ShapeProperties.from_cloud(sample_points(shape, points, 16, seed))
+
+
+def all_scores(models, props, parts=None):
+    """Raw and normalised scores of every model, ``{category: (raw, normalised)}``."""
+    mask, feats = props.features(parts)
+    out = {}
+    for c, m in models.items():
+        raw = m.evaluate(feats, props.points[mask]).score
+        out[c] = (raw, m.normalise(raw))
+    return out
+
+
+def top1(scores) -> str:
+    """The category with the highest normalised score."""
+    return max(sorted(scores), key=lambda c: scores[c][1])
+
+
+def heldout(models, seed=1, count=10, log=None) -> dict:
+    """Top-1, per-category AUC, label accuracy and the confusion on held-out shapes."""
+    from ..library import generate
+
+    cats = [c for c in CATEGORIES if c in models]
+    rows, label_ok, label_n = [], 0, 0
+    for c in cats:
+        for i in range(count):
+            shape = generate(c, seed, i)
+            props = shape_properties(shape)
+            scores = all_scores(models, props)
+            labels = label_parts(models[c], props, shape.parts)["labels"]
+            for p in shape.parts:
+                truth = p.label if p.label in models[c].patch_types else None
+                label_ok += labels[p.id] == truth
+                label_n += 1
+            rows.append((c, scores))
+        if log:
+            log(f"held-out {c}: {sum(top1(s) == c for k, s in rows if k == c)}/{count} top-1")
+    confusion = {c: {d: 0 for d in cats} for c in cats}
+    for c, s in rows:
+        confusion[c][top1(s)] += 1
+    auc = {c: roc_auc([s[c][0] for k, s in rows if k == c], [s[c][0] for k, s in rows if k != c])
+           for c in cats}
+    return {"top1": sum(top1(s) == c for c, s in rows) / len(rows),
+            "auc": auc, "auc_median": float(np.median(list(auc.values()))),
+            "label_accuracy": label_ok / max(label_n, 1), "confusion": confusion,
+            "raw_scores": [{"category": c, "scores": {k: v[0] for k, v in s.items()}}
+                           for c, s in rows]}
+
+
+def hybrid(a, b, shape_id):
+    """Join shape ``b`` to the right (+X) of shape ``a``, touching, both on the floor.
+
+    Returns the hybrid and the part ids that came from each parent.
+    """
+    from ..shape import Part, Shape
+
+    shift = np.array([a.vertices[:, 0].max() - b.vertices[:, 0].min(), 0.0, 0.0])
+    offset = max(a.part_ids) + 1
+    parts = [Part(p.id, p.name, p.label, p.symmetry and f"a_{p.symmetry}") for p in a.parts]
+    parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"b_{p.symmetry}")
+              for p in b.parts]
+    shape = Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,
+                  np.concatenate([a.vertices, b.vertices + shift]),
+                  np.concatenate([a.faces, b.faces + len(a.vertices)]),
+                  np.concatenate([a.face_part, b.face_part + offset]))
+    return shape, list(a.part_ids), [p + offset for p in b.part_ids]
+
+
+#: Category pairs of the hybrid test (first joined to the left of the second).
+HYBRID_PAIRS = [("chair", "desk"), ("chair", "table"), ("shelf", "cart"), ("stool", "cabinet"),
+                ("bed", "shelf"), ("bench", "coat_stand"), ("sofa", "tv_bench"),
+                ("crib", "table"), ("cart", "basket"), ("desk", "cabinet")]
+
+
+def hybrids(models, seed=2, per_pair=2) -> dict:
+    """Whole-hybrid score vs the parent's own parts, per parent category (raw scores)."""
+    from ..library import generate
+
+    rows = []
+    for k, (ca, cb) in enumerate(HYBRID_PAIRS):
+        if ca not in models or cb not in models:
+            continue
+        for i in range(per_pair):
+            shape, pa, pb = hybrid(generate(ca, seed, i), generate(cb, seed, i), f"{ca}_{cb}_{i}")
+            props = shape_properties(shape)
+            whole = all_scores(models, props)
+            for cat, own in ((ca, pa), (cb, pb)):
+                part_score = all_scores({cat: models[cat]}, props, own)[cat][0]
+                rows.append({"hybrid": shape.id, "category": cat, "whole": round(whole[cat][0], 4),
+                             "own_parts": round(part_score, 4), "partial_wins": part_score > whole[cat][0]})
+    wins = sum(r["partial_wins"] for r in rows)
+    return {"hybrid_partial_wins": wins / max(len(rows), 1), "hybrids": rows}
+
+
+def ikea(models, data=None) -> dict:
+    """Top-1 accuracy on the real IKEA models under the documented category map."""
+    import tempfile
+
+    from ..errors import FameError
+    from ..importer import import_shape
+    from ..realdata import ikea_models
+    from ..shape import load_shape
+
+    models_dirs = ikea_models(data)
+    if not models_dirs:
+        return {"ikea_top1": None, "ikea": []}
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for model_dir in models_dirs:
+            try:
+                shape = load_shape(import_shape(model_dir, tmp))
+            except FameError:
+                continue
+            truth = [c for c in shape.categories if c in models]
+            if not truth:
+                continue
+            scores = all_scores(models, shape_properties(shape))
+            rows.append({"model": model_dir.name, "category": truth[0], "predicted": top1(scores)})
+    hits = sum(r["category"] == r["predicted"] for r in rows)
+    return {"ikea_top1": hits / len(rows) if rows else None, "ikea": rows}
+
+
+def plot_confusion(confusion, png) -> None:
+    """Draw the held-out confusion matrix."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..atomic import atomic_path
+
+    cats = list(confusion)
+    mat = np.array([[confusion[c][d] for d in cats] for c in cats], float)
+    fig, ax = plt.subplots(figsize=(8, 7))
+    ax.imshow(mat / np.maximum(mat.sum(1, keepdims=True), 1), cmap="Blues", vmin=0, vmax=1)
+    ax.set_xticks(range(len(cats)), cats, rotation=60, ha="right")
+    ax.set_yticks(range(len(cats)), cats)
+    for i in range(len(cats)):
+        for j in range(len(cats)):
+            if mat[i, j]:
+                ax.text(j, i, int(mat[i, j]), ha="center", va="center", fontsize=8,
+                        color="white" if mat[i, j] > mat[i].sum() / 2 else "black")
+    ax.set_xlabel("predicted (highest normalised score)")
+    ax.set_ylabel("true category")
+    ax.set_title("held-out procedural shapes")
+    fig.tight_layout()
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, format="png", dpi=110)
+    plt.close(fig)
+
+
+def plot_distributions(models, png) -> None:
+    """Per category, the training score distributions inside (green) and outside (red)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..atomic import atomic_path
+
+    cats = [c for c in CATEGORIES if c in models]
+    cols = 5
+    rows = -(-len(cats) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3 * cols, 2.4 * rows), squeeze=False)
+    for ax, c in zip(axes.ravel(), cats):
+        m = models[c]
+        lo = min(m.inside.min(initial=1), m.outside.min(initial=1))
+        bins = np.linspace(lo, 1, 25)
+        ax.hist(m.outside, bins, color="tab:red", alpha=0.6, density=True, label="outside")
+        ax.hist(m.inside, bins, color="tab:green", alpha=0.6, density=True, label="inside")
+        ax.set_title(c, fontsize=10)
+        ax.tick_params(labelsize=7)
+    for ax in axes.ravel()[len(cats):]:
+        ax.axis("off")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("training score distributions per category model (raw score s = 1 - d)")
+    fig.tight_layout()
+    with atomic_path(png) as tmp:
+        fig.savefig(tmp, format="png", dpi=100)
+    plt.close(fig)
+
+
+def evaluate_models(models, out_dir=None, data=None, count=10, log=None) -> dict:
+    """The full evaluation; writes the two PNGs into ``out_dir`` when given."""
+    from pathlib import Path
+
+    result = heldout(models, count=count, log=log)
+    result.update(hybrids(models))
+    result.update(ikea(models, data))
+    if out_dir is not None:
+        plot_confusion(result["confusion"], Path(out_dir) / "confusion.png")
+        plot_distributions(models, Path(out_dir) / "distributions.png")
+    return result

@@ -1,0 +1,20 @@
+"""Snakemake adapter: evaluate the category models (held-out, hybrids, real data)."""
+from fame.workflow import run
+
+
+def job(smk, log):
+    from pathlib import Path
+
+    from fame.atomic import write_json
+    from fame.functionality.evaluation import evaluate_models
+    from fame.functionality.scoring import load_models
+
+    models = load_models(Path(smk.input.models[0]).parent)
+    result = evaluate_models(models, Path(smk.output.report).parent, log=log)
+    write_json(smk.output.report, result)
+    log(f"top1 {result['top1']:.3f}, AUC median {result['auc_median']:.3f}, "
+        f"labels {result['label_accuracy']:.3f}, hybrids {result['hybrid_partial_wins']:.3f}, "
+        f"ikea {result['ikea_top1']}")
+
+
+run(snakemake, job)  # noqa: F821

@@ -1,0 +1,464 @@
+"""Category functionality models: point properties, simulated scenes, models, scoring, CLI.
+
+A small training set (5 chairs, tables, carts and shelves of library seed 0) is
+built and the four category models are trained once for the whole module;
+held-out shapes come from library seed 1.
+"""
+
+import json
+
+import numpy as np
+import pytest
+
+from fame.cli import main
+from fame.errors import FameError
+from fame.functionality.model import CategoryModel, load_model, save_model
+from fame.functionality.properties import NAMES, ShapeProperties, local_shape
+from fame.functionality.scenes import simulate
+from fame.functionality.scoring import label_parts, score_shape
+from fame.functionality.train import make_example, train_category
+from fame.library import generate
+from fame.sampling import PointCloud, sample_points
+from fame.schemas import validate
+from fame.shape import save_shape
+
+KINDS = ("chair", "table", "cart", "shelf")
+PER_KIND = 5
+HELD_OUT = 4
+
+
+@pytest.fixture(scope="module")
+def training():
+    """Shapes, clouds, scenes and examples of the training set, and the trained models."""
+    items = []
+    for kind in KINDS:
+        for i in range(PER_KIND):
+            shape = generate(kind, 0, i)
+            cloud = sample_points(shape, 1024)
+            items.append((shape, cloud, simulate(shape, cloud)))
+    examples = [make_example(*item) for item in items]
+    models = {kind: train_category(kind, examples) for kind in KINDS}
+    return {"items": items, "examples": examples, "models": models}
+
+
+@pytest.fixture(scope="module")
+def held_out_chairs():
+    """Chairs the models never saw, with their properties (1024 points)."""
+    out = []
+    for i in range(HELD_OUT):
+        shape = generate("chair", 1, i)
+        out.append((shape, ShapeProperties.from_cloud(sample_points(shape, 1024))))
+    return out
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory, training):
+    """A held-out chair saved as a shape file and the four models saved into a folder."""
+    root = tmp_path_factory.mktemp("functionality")
+    shape = generate("chair", 1, 0)
+    save_shape(shape, root / "chair.json")
+    for kind, model in training["models"].items():
+        save_model(model, root / "models" / f"{kind}.npz")
+    return {"shape": shape, "path": root / "chair.json", "models": root / "models"}
+
+
+def chair_item(training, index=0):
+    return [it for it in training["items"] if it[0].categories == ["chair"]][index]
+
+
+def run(capsys, *argv):
+    """Run ``fame ARGV``; return (exit code, stdout, stderr)."""
+    try:
+        main([str(a) for a in argv])
+        code = 0
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+# ---------------------------------------------------------------- properties
+def test_local_shape_of_a_line_is_linear():
+    rng = np.random.default_rng(0)
+    t = np.sort(rng.random(200))
+    points = np.outer(t, [0.3, -0.5, 0.8])
+    lin, pla, sph = local_shape(points).T
+    assert np.allclose(lin, 1, atol=1e-6)
+    assert np.allclose(pla, 0, atol=1e-6) and np.allclose(sph, 0, atol=1e-6)
+
+
+def test_local_shape_of_a_plane_is_planar():
+    # A square grid: with 9 neighbours (the point and its 8 around it) an interior
+    # point's neighbourhood is isotropic in the plane, so λ1 = λ2 and λ3 = 0.
+    g = np.arange(15, dtype=float) * 0.01
+    x, y = np.meshgrid(g, g, indexing="ij")
+    points = np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size)])
+    interior = ((x > 0) & (x < g[-1]) & (y > 0) & (y < g[-1])).ravel()
+    lin, pla, sph = local_shape(points, k=9)[interior].T
+    assert np.allclose(pla, 1, atol=1e-6)
+    assert np.allclose(lin, 0, atol=1e-6) and np.allclose(sph, 0, atol=1e-6)
+    # Random points on a tilted plane with the default 12 neighbours: flat
+    # (λ3 = 0), so linearity + planarity = 1; which of the two dominates is a
+    # matter of how the few neighbours happen to fall, so only the sum is fixed.
+    rng = np.random.default_rng(1)
+    uv = rng.random((600, 2))
+    tilted = uv[:, :1] * [1, 0, 0.5] + uv[:, 1:] * [0, 1, -0.3]
+    lin, pla, sph = local_shape(tilted).T
+    assert np.allclose(sph, 0, atol=1e-6) and np.allclose(lin + pla, 1, atol=1e-6)
+    assert (pla > 0.05).mean() > 0.9  # hardly any neighbourhood looks like a line
+
+
+def test_local_shape_of_a_blob_is_spherical():
+    # A cubic grid, 7 neighbours (the point and its 6 face neighbours): isotropic.
+    g = np.arange(7, dtype=float) * 0.01
+    x, y, z = np.meshgrid(g, g, g, indexing="ij")
+    points = np.column_stack([x.ravel(), y.ravel(), z.ravel()])
+    interior = ((points > 0) & (points < g[-1])).all(axis=1)
+    lin, pla, sph = local_shape(points, k=7)[interior].T
+    assert np.allclose(sph, 1, atol=1e-6)
+    # A random Gaussian blob with the default neighbourhood: clearly 3-D.
+    blob = np.random.default_rng(2).normal(size=(800, 3))
+    sph = local_shape(blob)[:, 2]
+    assert np.median(sph) > 0.2
+
+
+def test_local_shape_of_tiny_parts():
+    assert local_shape(np.zeros((2, 3))).tolist() == [[0, 0, 1], [0, 0, 1]]
+    assert local_shape(np.zeros((0, 3))).shape == (0, 3)
+
+
+def test_features_lie_in_the_unit_interval(training):
+    for ex in training["examples"]:
+        assert ex.features.shape == (len(ex.props.points), len(NAMES))
+        assert np.isfinite(ex.features).all()
+        assert ex.features.min() >= 0 and ex.features.max() <= 1
+        _, feats = ex.props.features([int(ex.props.part[0])])
+        assert feats.min() >= 0 and feats.max() <= 1
+
+
+def test_partial_features_renormalise_height_and_keep_fixed_properties(training):
+    shape, cloud, _ = chair_item(training)
+    props = ShapeProperties.from_cloud(cloud)
+    _, whole = props.features()
+    assert whole[:, 0].min() == 0 and whole[:, 0].max() == pytest.approx(1)
+    seat = [p.id for p in shape.parts if p.name == "seat"]
+    back = [p.id for p in shape.parts if p.label == "leaning"]
+    subset = seat + back
+    mask, part = props.features(subset)
+    assert mask.tolist() == np.isin(cloud.part, subset).tolist()
+    assert len(part) == mask.sum() < len(cloud)
+    height = part[:, NAMES.index("height")]
+    assert height.min() == 0 and height.max() == pytest.approx(1)
+    # The subset's height is relative to its own extent, not the whole shape's.
+    assert not np.allclose(height, whole[mask, 0])
+    fixed = [NAMES.index(n) for n in ("normal_up", "linearity", "planarity", "sphericity")]
+    assert np.array_equal(part[:, fixed], whole[mask][:, fixed])
+    assert np.array_equal(part[:, fixed], props.fixed[mask])
+    # The local shape of a part's points does not depend on the other parts.
+    alone = ShapeProperties.from_cloud(cloud.subset(subset))
+    assert np.allclose(alone.fixed, props.fixed[mask])
+
+
+# -------------------------------------------------------------------- scenes
+def test_scenes_match_the_schema(training, tmp_path):
+    from fame.atomic import write_json
+    from fame.schemas import read_json
+
+    for shape, _, scene in training["items"]:
+        validate(scene, "scene")
+        assert scene["id"] == shape.id and scene["interactions"]
+    # ... and survive a round trip through a file.
+    shape, cloud, scene = chair_item(training)
+    write_json(tmp_path / "s.json", scene)
+    again = read_json(tmp_path / "s.json", "scene")
+    example = make_example(shape, cloud, again)
+    original = make_example(shape, cloud, scene)
+    for t in original.patches:
+        assert np.array_equal(example.patches[t], original.patches[t])
+
+
+def test_scene_weights_sum_to_one_on_parts_of_their_label(training):
+    for shape, cloud, scene in training["items"]:
+        label = {p.id: p.label for p in shape.parts}
+        types = [it["type"] for it in scene["interactions"]]
+        assert len(types) == len(set(types))
+        assert set(types) == {p.label for p in shape.parts if p.label is not None}
+        for it in scene["interactions"]:
+            idx = np.array([int(i) for i in it["weights"]])
+            w = np.array(list(it["weights"].values()))
+            assert len(idx) > 0 and (w > 0).all() and (w <= 1).all()
+            assert w.sum() == pytest.approx(1, abs=1e-4)
+            assert sorted(it["parts"]) == sorted(p for p, lab in label.items()
+                                                 if lab == it["type"])
+            assert set(cloud.part[idx].tolist()) <= set(it["parts"])
+            assert all(label[int(p)] == it["type"] for p in cloud.part[idx])
+
+
+def test_chair_scene_sitting_on_top_of_the_seat(training):
+    chairs = [it for it in training["items"] if it[0].categories == ["chair"]]
+    for shape, cloud, scene in chairs:
+        inter = {it["type"]: it for it in scene["interactions"]}
+        assert {"sitting", "leaning", "support"} <= set(inter)
+        assert inter["support"]["space"] is None
+        sit = inter["sitting"]
+        idx = np.array([int(i) for i in sit["weights"]])
+        w = np.array(list(sit["weights"].values()))
+        assert (cloud.normals[idx, 2] >= 0.7).all()  # up-facing points only
+        seat = cloud.points[np.isin(cloud.part, sit["parts"])]
+        diag = float(np.linalg.norm(np.ptp(cloud.points, axis=0)))
+        centroid = w @ cloud.points[idx]
+        lo = centroid + np.array(sit["space"]["lo"]) * diag
+        hi = centroid + np.array(sit["space"]["hi"]) * diag
+        assert (hi > lo).all()
+        assert lo[2] >= cloud.points[idx, 2].max() - 1e-6  # above the sitting surface
+        assert lo[2] >= seat[:, 2].max() - 0.01 * diag  # ... and above the seat
+        assert (lo[:2] >= seat[:, :2].min(axis=0)).all()
+        assert (hi[:2] <= seat[:, :2].max(axis=0)).all()
+        lean = inter["leaning"]
+        idx = np.array([int(i) for i in lean["weights"]])
+        assert (cloud.normals[idx, 1] <= -0.5).all()  # front-facing points of the back
+        assert lean["space"]["hi"][1] < 0  # the torso is in front of the back
+
+
+# --------------------------------------------------------------------- model
+def test_chair_model_proto_patches_and_alpha(training):
+    models = training["models"]
+    chair = models["chair"]
+    assert {"sitting", "leaning", "support"} <= set(chair.patch_types)
+    assert "placement" in models["table"].patch_types
+    assert {"grasping", "rolling"} <= set(models["cart"].patch_types)
+    for model in models.values():
+        assert model.alpha.min() >= 0 and model.alpha.sum() == pytest.approx(1)
+        assert len(model.unary) == len(model.patch_types)
+        assert len(model.inside) == PER_KIND
+        assert len(model.outside) == PER_KIND * (len(KINDS) - 1)
+        assert (np.diff(model.inside) >= 0).all() and (np.diff(model.outside) >= 0).all()
+    sitting = chair.patch_types.index("sitting")
+    assert not np.isnan(chair.spaces[sitting]).any()
+    assert np.isnan(chair.spaces[chair.patch_types.index("support")]).all()
+
+
+def test_unknown_category_cannot_be_trained(training):
+    with pytest.raises(FameError, match="no training shapes of category 'bed'"):
+        train_category("bed", training["examples"])
+
+
+def test_held_out_chairs_score_higher_on_the_chair_model(training, held_out_chairs):
+    models = training["models"]
+    raw_wins = norm_wins = 0
+    for _, props in held_out_chairs:
+        result = score_shape(models, props)
+        cats = result["categories"]
+        for c in KINDS:
+            assert 0 <= cats[c]["raw"] <= 1 and 0 <= cats[c]["normalised"] <= 1
+        raw_wins += cats["chair"]["raw"] > cats["cart"]["raw"]
+        norm_wins += cats["chair"]["normalised"] > cats["cart"]["normalised"]
+    assert raw_wins >= HELD_OUT - 1 and norm_wins >= HELD_OUT - 1
+
+
+def test_evaluation_is_well_formed_and_deterministic(training, held_out_chairs):
+    model = training["models"]["chair"]
+    _, props = held_out_chairs[0]
+    _, feats = props.features()
+    a = model.evaluate(feats, props.points)
+    b = model.evaluate(feats, props.points)
+    assert 0 <= a.score <= 1
+    assert a.W.shape == (len(props.points), len(model.patch_types))
+    assert a.W.min() >= 0 and np.allclose(a.W.sum(axis=0), 1)
+    assert a.score == b.score
+    assert np.array_equal(a.W, b.W) and np.array_equal(a.unary_terms, b.unary_terms)
+    assert np.array_equal(a.binary_terms, b.binary_terms)
+
+
+def test_save_and_load_model_round_trip(training, held_out_chairs, tmp_path):
+    _, props = held_out_chairs[1]
+    _, feats = props.features()
+    for kind, model in training["models"].items():
+        save_model(model, tmp_path / f"{kind}.npz")
+        loaded = load_model(tmp_path / f"{kind}.npz")
+        assert isinstance(loaded, CategoryModel)
+        assert loaded.category == kind and loaded.patch_types == model.patch_types
+        assert all(isinstance(t, str) for t in loaded.patch_types)
+        assert sorted(loaded.binary) == sorted(model.binary)
+        assert np.array_equal(loaded.alpha, model.alpha)
+        assert np.array_equal(loaded.spaces, model.spaces, equal_nan=True)
+        a, b = model.evaluate(feats, props.points), loaded.evaluate(feats, props.points)
+        assert a.score == b.score and np.array_equal(a.W, b.W)
+        assert loaded.normalise(a.score) == model.normalise(a.score)
+
+
+def test_load_model_errors_name_the_file(training, tmp_path):
+    missing = tmp_path / "missing.npz"
+    with pytest.raises(FameError, match="not found") as info:
+        load_model(missing)
+    assert "missing.npz" in str(info.value)
+
+    corrupt = tmp_path / "corrupt.npz"
+    corrupt.write_bytes(np.random.default_rng(0).bytes(4096))
+    with pytest.raises(FameError, match="cannot read model") as info:
+        load_model(corrupt)
+    assert "corrupt.npz" in str(info.value)
+
+    model = training["models"]["chair"]
+    save_model(model, tmp_path / "good.npz")
+    with np.load(tmp_path / "good.npz") as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["version"] = np.array(999)
+    with open(tmp_path / "future.npz", "wb") as fh:
+        np.savez(fh, **arrays)
+    with pytest.raises(FameError, match="version 999") as info:
+        load_model(tmp_path / "future.npz")
+    assert "future.npz" in str(info.value)
+
+
+# ------------------------------------------------------------------- scoring
+def test_score_shape_reports_every_category(training, held_out_chairs):
+    shape, props = held_out_chairs[0]
+    result = score_shape(training["models"], props)
+    assert result["parts"] == shape.part_ids and result["empty_parts"] == []
+    assert set(result["categories"]) == set(KINDS)
+    for c, s in result["categories"].items():
+        assert set(s) == {"raw", "normalised", "space_free", "patches"}
+        assert isinstance(s["space_free"], bool)
+        model = training["models"][c]
+        assert [p["type"] for p in s["patches"]] == model.patch_types
+        for p in s["patches"]:
+            assert sorted(p["part_weights"]) == shape.part_ids
+            assert sum(p["part_weights"].values()) == pytest.approx(1, abs=1e-3)
+    json.dumps(result)  # plain JSON types only
+
+
+def test_partial_scoring_uses_only_the_kept_parts(training, held_out_chairs):
+    shape, props = held_out_chairs[0]
+    models = training["models"]
+    keep = [p.id for p in shape.parts if p.name in ("seat", "leg")]
+    result = score_shape(models, props, parts=keep)
+    assert result["parts"] == sorted(keep) and result["empty_parts"] == []
+    whole = score_shape(models, props)
+    for c, s in result["categories"].items():
+        assert 0 <= s["raw"] <= 1 and 0 <= s["normalised"] <= 1
+        for p in s["patches"]:
+            assert sorted(p["part_weights"]) == sorted(keep)
+            assert sum(p["part_weights"].values()) == pytest.approx(1, abs=1e-3)
+    # The score is that of the partial shape alone.
+    mask, feats = props.features(keep)
+    ev = models["chair"].evaluate(feats, props.points[mask])
+    assert result["categories"]["chair"]["raw"] == round(ev.score, 5)
+    assert result["categories"]["chair"]["raw"] != whole["categories"]["chair"]["raw"]
+
+
+def test_parts_without_points_are_reported(training, held_out_chairs):
+    shape, props = held_out_chairs[0]
+    models = training["models"]
+    seat = next(p.id for p in shape.parts if p.name == "seat")
+    legs = [p.id for p in shape.parts if p.name == "leg"]
+    keep = props.part != seat
+    cloud = PointCloud(props.points[keep], props.normals[keep], props.part[keep])
+    partial = ShapeProperties.from_cloud(cloud)
+
+    result = score_shape(models, partial, parts=[seat] + legs)
+    assert result["empty_parts"] == [seat] and result["parts"] == sorted(legs)
+    for s in result["categories"].values():
+        for p in s["patches"]:
+            assert sorted(p["part_weights"]) == sorted(legs)
+
+    # The whole shape, told all its part ids, reports the part without points.
+    whole = score_shape(models, partial, part_ids=shape.part_ids)
+    assert whole["empty_parts"] == [seat]
+    assert whole["parts"] == sorted(set(shape.part_ids) - {seat})
+
+    with pytest.raises(FameError, match="carries points"):
+        score_shape(models, partial, parts=[seat])
+    with pytest.raises(FameError, match="carries points"):
+        score_shape(models, partial, parts=[seat, 999])
+
+
+def test_label_parts_of_held_out_chairs(training, held_out_chairs):
+    model = training["models"]["chair"]
+    for shape, props in held_out_chairs:
+        result = label_parts(model, props, shape.parts)
+        assert result["category"] == "chair"
+        labels = result["labels"]
+        assert sorted(labels) == shape.part_ids
+        assert set(labels.values()) <= set(model.patch_types) | {None}
+        for p in shape.parts:
+            if p.name == "seat":
+                assert labels[p.id] == "sitting", (shape.id, p)
+            if p.name in ("leg", "star_leg"):
+                assert labels[p.id] == "support", (shape.id, p)
+        # Symmetric parts are labelled together.
+        groups = {}
+        for p in shape.parts:
+            if p.symmetry is not None:
+                groups.setdefault(p.symmetry, set()).add(labels[p.id])
+        assert all(len(g) == 1 for g in groups.values())
+
+
+# ----------------------------------------------------------------------- CLI
+def test_cli_score(saved, capsys):
+    shape = saved["shape"]
+    code, out, err = run(capsys, "score", saved["path"], "--models", saved["models"], "--json")
+    assert code == 0, err
+    assert out.count("\n") == 1
+    result = json.loads(out)
+    assert result["id"] == shape.id and result["parts"] == shape.part_ids
+    assert result["empty_parts"] == []
+    assert set(result["categories"]) == set(KINDS)
+    cats = result["categories"]
+    assert cats["chair"]["raw"] > cats["cart"]["raw"]
+    for s in cats.values():
+        assert 0 <= s["raw"] <= 1 and 0 <= s["normalised"] <= 1
+
+    code, out, err = run(capsys, "score", saved["path"], "--models", saved["models"], "--json",
+                         "--parts", "0,1")
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["parts"] == [0, 1]
+    for s in result["categories"].values():
+        for p in s["patches"]:
+            assert sorted(int(k) for k in p["part_weights"]) == [0, 1]
+
+
+@pytest.mark.parametrize("parts, message", [("99", "unknown part ids [99]"),
+                                            ("a,b", "comma-separated part ids")])
+def test_cli_score_bad_parts(saved, capsys, parts, message):
+    code, out, err = run(capsys, "score", saved["path"], "--models", saved["models"],
+                         "--parts", parts)
+    assert code == 1 and out == ""
+    assert err.startswith("fame: error: ") and message in err and err.count("\n") == 1
+
+
+def test_cli_bad_models_folder(saved, tmp_path, capsys):
+    code, _, err = run(capsys, "score", saved["path"], "--models", tmp_path / "nowhere")
+    assert code == 1 and "models folder not found" in err and err.count("\n") == 1
+    (tmp_path / "broken").mkdir()
+    (tmp_path / "broken" / "chair.npz").write_bytes(b"not a model")
+    code, _, err = run(capsys, "label", saved["path"], "--models", tmp_path / "broken")
+    assert code == 1 and "chair.npz" in err and err.count("\n") == 1
+
+
+def test_cli_label(saved, capsys):
+    shape = saved["shape"]
+    code, out, err = run(capsys, "label", saved["path"], "--models", saved["models"], "--json")
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["id"] == shape.id and result["category"] == "chair"
+    labels = {int(k): v for k, v in result["labels"].items()}
+    assert sorted(labels) == shape.part_ids
+    for p in shape.parts:
+        if p.name == "seat":
+            assert labels[p.id] == "sitting"
+        if p.name == "leg":
+            assert labels[p.id] == "support"
+
+
+def test_incomplete_model_file_is_a_clear_error(tmp_path):
+    import numpy as np
+
+    from fame.errors import FameError
+    from fame.functionality.model import VERSION, load_model
+
+    path = tmp_path / "chair.npz"
+    np.savez(path, version=np.array(VERSION))
+    with pytest.raises(FameError, match=r"chair\.npz: model file lacks"):
+        load_model(path)
