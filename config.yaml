@@ -25,3 +25,8 @@ preprocess:
   contact_samples: 20000
   group_max_added: 4
   group_max_per_base: 12
+
+models:
+  heldout_seed: 1
+  heldout_count: 10
+  real_data: true

@@ -53,6 +53,8 @@ rule evaluate_models:
         report="results/models/evaluation.json",
         confusion="results/models/confusion.png",
         distributions="results/models/distributions.png",
+    params:
+        settings=config.get("models", {}),
     log:
         "logs/evaluate_models.log",
     conda:

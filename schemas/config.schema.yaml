@@ -99,3 +99,22 @@ properties:
         minimum: 1
         default: 12
         description: Most part groups grown from one base group (the base included).
+  models:
+    type: object
+    description: Evaluation of the category functionality models (results/models/evaluation.json).
+    additionalProperties: false
+    properties:
+      heldout_seed:
+        type: integer
+        minimum: 0
+        default: 1
+        description: Library seed of the held-out shapes (must differ from library.seed to be held out).
+      heldout_count:
+        type: integer
+        minimum: 1
+        default: 10
+        description: Held-out shapes per category.
+      real_data:
+        type: boolean
+        default: true
+        description: Also evaluate on the real IKEA models when they are present (FAME_REALDATA or shared/realdata beside the repository).

@@ -10,7 +10,9 @@ def job(smk, log):
     from fame.functionality.scoring import load_models
 
     models = load_models(Path(smk.input.models[0]).parent)
-    result = evaluate_models(models, Path(smk.output.report).parent, log=log)
+    cfg = smk.params.settings
+    result = evaluate_models(models, Path(smk.output.report).parent, count=cfg["heldout_count"],
+                             seed=cfg["heldout_seed"], real_data=cfg["real_data"], log=log)
     write_json(smk.output.report, result)
     log(f"top1 {result['top1']:.3f}, AUC median {result['auc_median']:.3f}, "
         f"labels {result['label_accuracy']:.3f}, hybrids {result['hybrid_partial_wins']:.3f}, "

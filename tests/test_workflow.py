@@ -37,6 +37,7 @@ def workdir(tmp_path):
     config["parents"] = str(parents)
     config["inputs"] = [{"id": "imported", "path": str(parts), "category": "chair"}]
     config["preprocess"]["contact_samples"] = 5000
+    config["models"] = {"heldout_seed": 1, "heldout_count": 2, "real_data": False}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     return tmp_path
 
@@ -54,6 +55,11 @@ def test_workflow_runs_and_resumes(workdir):
         assert groups["groups"], sid
         assert (res / "shapes" / f"{sid}.points.ply").stat().st_size > 2048 * 28
     assert len(load_shape(res / "shapes" / "imported.json").parts) == 6
+    evaluation = json.loads((res / "models" / "evaluation.json").read_text())
+    assert set(evaluation["auc"]) == {"chair", "table"} and evaluation["ikea_top1"] is None
+    assert (res / "models" / "chair.npz").exists() and (res / "models" / "confusion.png").exists()
+    scene = json.loads((res / "scenes" / "chair" / "chair_0000.json").read_text())
+    assert {"sitting", "support"} <= {it["type"] for it in scene["interactions"]}
     lib = res / "preprocess" / "library" / "table"
     assert sorted(p.name for p in lib.glob("*.groups.json")) == [
         "table_0000.groups.json", "table_0001.groups.json"]

@@ -213,13 +213,22 @@ def plot_distributions(models, png) -> None:
     plt.close(fig)
 
 
-def evaluate_models(models, out_dir=None, data=None, count=10, log=None) -> dict:
-    """The full evaluation; writes the two PNGs into ``out_dir`` when given."""
+def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data=True,
+                    log=None) -> dict:
+    """The full evaluation; writes the two PNGs into ``out_dir`` when given.
+
+    Parameters
+    ----------
+    count, seed : int
+        Held-out shapes per category, and their library seed.
+    real_data : bool
+        Evaluate on the IKEA models too (``ikea_top1`` is null otherwise).
+    """
     from pathlib import Path
 
-    result = heldout(models, count=count, log=log)
+    result = heldout(models, seed=seed, count=count, log=log)
     result.update(hybrids(models))
-    result.update(ikea(models, data))
+    result.update(ikea(models, data) if real_data else {"ikea_top1": None, "ikea": []})
     if out_dir is not None:
         plot_confusion(result["confusion"], Path(out_dir) / "confusion.png")
         plot_distributions(models, Path(out_dir) / "distributions.png")

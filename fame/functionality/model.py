@@ -35,7 +35,7 @@ TEMPERATURE = 2.0
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
 #: Model format version.
-VERSION = 1
+VERSION = 2
 
 
 def unary_onehot(features):
@@ -86,10 +86,10 @@ class Evaluation:
         ``1 − d`` in [0, 1].
     W : (k, m) float
         Patch weights on the kept points.
-    unary_terms : (F,) float
-        Mean unary distance per property (before Ω).
-    binary_terms : (len(BINARY),) float
-        Mean binary distance per property (before Ω).
+    unary_terms : (m, F) float
+        Unary distance per proto-patch and property (before Ω).
+    binary_terms : (pairs, len(BINARY)) float
+        Binary distance per proto-patch pair and property (before Ω).
     """
 
     score: float
@@ -113,8 +113,9 @@ class CategoryModel:
         ``(i, j) -> (t, len(BINARY), BINS)`` training binary descriptors per pair.
     ratio : (m, F * BINS) float
         Log likelihood ratio of each property bin for each proto-patch.
-    alpha : (F + len(BINARY),) float
-        Relevance weights Ω of the unary then binary properties, summing to 1.
+    alpha : (m * F + pairs * len(BINARY),) float
+        Relevance weights Ω of every unary term (proto-patch × property) then
+        every binary term (proto-patch pair × property), summing to 1.
     spaces : (m, 2, 3) float
         Median functional space per proto-patch relative to its centroid, in
         diagonal units (NaN where the interaction has none).
@@ -169,25 +170,25 @@ class CategoryModel:
         sample = pair_sample(len(points))
         pairs_onehot = pair_onehot(points, sample)
         s = len(sample)
-        au, ab = self.alpha[:nf], self.alpha[nf:]
         pairs = list(self.binary)
+        au, ab = self.term_weights()
         for step in range(STEPS + 1):
             grad = np.zeros_like(W)
-            uterms = np.zeros(nf)
+            uterms = np.zeros((m, nf))
             for i in range(m):
                 H = (W[:, i] @ onehot).reshape(nf, BINS)
                 N = self._nearest(self.unary[i], H, exclude.get(("u", i)))
                 diff = H - N
-                uterms += (diff ** 2).sum(axis=1) / 2
-                grad[:, i] += onehot @ (2 * au[:, None] * diff).ravel() / m
-            bterms = np.zeros(len(BINARY))
-            for i, j in pairs:
+                uterms[i] = (diff ** 2).sum(axis=1) / 2
+                grad[:, i] += onehot @ (2 * au[i][:, None] * diff).ravel()
+            bterms = np.zeros((len(pairs), len(BINARY)))
+            for p, (i, j) in enumerate(pairs):
                 wi, wj = W[sample, i], W[sample, j]
                 D = binary_descriptor(pairs_onehot, wi, wj)
                 N = self._nearest(self.binary[i, j], D, exclude.get(("b", i, j)))
                 diff = D - N
-                bterms += (diff ** 2).sum(axis=1) / 2
-                g = (2 * ab[:, None] * diff / len(pairs)).ravel()
+                bterms[p] = (diff ** 2).sum(axis=1) / 2
+                g = (2 * ab[p][:, None] * diff).ravel()
                 si, sj = max(wi.sum(), 1e-12), max(wj.sum(), 1e-12)
                 G = (pairs_onehot @ g).reshape(s, s)  # d(distance)/d(pair weight)
                 grad[sample, i] += G @ (wj / sj) / si
@@ -197,10 +198,14 @@ class CategoryModel:
             scale = np.abs(grad).max(axis=0, keepdims=True) + 1e-12
             W = W * np.exp(-STEP_SIZE * grad / scale)  # at most a factor e^STEP_SIZE per step
             W /= W.sum(axis=0, keepdims=True)
-        uterms /= max(m, 1)
-        bterms /= max(len(pairs), 1)
-        d = float(au @ uterms + ab @ bterms)
+        d = float((au * uterms).sum() + (ab * bterms).sum())
         return Evaluation(float(np.clip(1 - d, 0, 1)), W, uterms, bterms)
+
+    def term_weights(self):
+        """Ω split into unary ``(m, F)`` and binary ``(pairs, len(BINARY))`` weights."""
+        m, nf = len(self.patch_types), len(NAMES)
+        return (self.alpha[: m * nf].reshape(m, nf),
+                self.alpha[m * nf:].reshape(len(self.binary), len(BINARY)))
 
     def normalise(self, score: float) -> float:
         """Normalised score ``w1 p1 + w2 p2`` (seed 4.1.2)."""

@@ -102,9 +102,9 @@ def train_category(category, examples, log=None) -> CategoryModel:
             if rows:
                 binary[i, j] = np.stack([_binary(e, types[i], types[j]) for e in rows])
                 rows_b[i, j] = rows
+    n_terms = len(types) * len(NAMES) + len(binary) * len(BINARY)
     model = CategoryModel(category, types, unary, binary, _ratio(ins, types),
-                          np.full(len(NAMES) + len(BINARY), 1 / (len(NAMES) + len(BINARY))),
-                          _spaces(ins, types))
+                          np.full(n_terms, 1 / n_terms), _spaces(ins, types))
 
     def leave_out(e):
         ex = {("u", i): rows_u[t].index(e) for i, t in enumerate(types) if e in rows_u[t]}
@@ -116,7 +116,8 @@ def train_category(category, examples, log=None) -> CategoryModel:
 
     inside = np.array([category in e.categories for e in examples])
     evals = evaluate_all()
-    model.alpha = _fisher(np.array([np.r_[v.unary_terms, v.binary_terms] for v in evals]), inside)
+    model.alpha = _fisher(np.array([np.r_[v.unary_terms.ravel(), v.binary_terms.ravel()]
+                                    for v in evals]), inside)
     scores = np.array([v.score for v in evaluate_all()])
     model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
     if log:
@@ -157,7 +158,9 @@ def model_summary(model) -> dict:
     """A JSON summary of a model: proto-patches, Ω and the score distributions."""
     from .model import BINARY
 
-    names = list(NAMES) + [f"binary:{b}" for b in BINARY]
+    names = [f"{t}:{n}" for t in model.patch_types for n in NAMES]
+    names += [f"{model.patch_types[i]}-{model.patch_types[j]}:{b}" for i, j in model.binary
+              for b in BINARY]
     return {
         "format": "fame-model-summary/1",
         "category": model.category,
