@@ -257,6 +257,20 @@ class TileRenderer:
         actor.prop.interpolation = "phong"  # uses the split point normals
         self._actors.append(actor)
 
+    def _add_ghost(self, shape) -> None:
+        actor = self._plotter.add_mesh(
+            _shape_mesh(self._pv, shape), color=UNLABELED_COLOUR, opacity=0.35,
+            show_scalar_bar=False, render=False, **self.material)
+        self._actors.append(actor)
+
+    def _add_points(self, points, rgb) -> None:
+        cloud = self._pv.PolyData(np.asarray(points, dtype=np.float64))
+        cloud.point_data["rgb"] = np.asarray(np.clip(rgb, 0, 1) * 255, dtype=np.uint8)
+        actor = self._plotter.add_mesh(
+            cloud, scalars="rgb", rgb=True, render_points_as_spheres=True,
+            point_size=3.5 * self.supersample, show_scalar_bar=False, render=False)
+        self._actors.append(actor)
+
     def _add_floor(self, corners) -> None:
         actor = self._plotter.add_mesh(
             _floor_mesh(self._pv, corners), color=_FLOOR, lighting=False,
@@ -272,8 +286,15 @@ class TileRenderer:
         self._plotter.camera_set = True
         self._plotter.renderer.ResetCameraClippingRange()
 
-    def render(self, shape) -> np.ndarray:
+    def render(self, shape, overlay=None) -> np.ndarray:
         """Draw one shape with the standard camera.
+
+        Parameters
+        ----------
+        shape : fame.shape.Shape
+        overlay : tuple of ((k, 3) float, (k, 3) float), optional
+            Points and their RGB colours (0..1) to draw as dots over the shape,
+            which is then drawn as a translucent grey ghost.
 
         Returns
         -------
@@ -283,7 +304,11 @@ class TileRenderer:
         if len(shape.vertices) == 0 or len(shape.faces) == 0:
             raise FameError(f"shape {shape.id} has an empty mesh")
         self._clear()
-        self._add_shape(shape)
+        if overlay is None:
+            self._add_shape(shape)
+        else:
+            self._add_ghost(shape)
+            self._add_points(*overlay)
         points = np.asarray(shape.vertices, dtype=np.float64)[np.unique(shape.faces)]
         if self.floor:
             corners = _floor_corners(points)
@@ -558,7 +583,7 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
 
 
 def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
-                 title: str | None = None, captions=None) -> None:
+                 title: str | None = None, captions=None, overlays=None) -> None:
     """Draw many shapes as a grid contact sheet with one legend.
 
     Every tile is ``tile x tile`` pixels: the shape, fitted to the tile with the
@@ -580,6 +605,10 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
         Title above the grid.
     captions : list of str, optional
         One extra line per shape (``None`` or ``""`` for none), e.g. scores.
+    overlays : list, optional
+        Per shape, ``(points, rgb)`` dots drawn over a ghost of it (see
+        :meth:`TileRenderer.render`), e.g. functional patches; the legend still
+        lists the shapes' labels.
 
     Raises
     ------
@@ -596,7 +625,8 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     with TileRenderer(tile, tile - lay["caption_h"]) as tiles:
         for i, shape in enumerate(shapes):
             r, c = divmod(i, cols)
-            image.paste(Image.fromarray(tiles.render(shape)), (c * tile, top + r * tile))
+            overlay = overlays[i] if overlays is not None else None
+            image.paste(Image.fromarray(tiles.render(shape, overlay)), (c * tile, top + r * tile))
     draw = ImageDraw.Draw(image)
     width = cols * tile
     if title:

@@ -48,4 +48,5 @@ def model_targets():
     return expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
         "results/models/normalization.json",
         "results/models/evaluation.json",
+        "results/scenes/sheet.png",
     ]

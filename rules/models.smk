@@ -61,3 +61,18 @@ rule evaluate_models:
         "../envs/fame.yaml"
     script:
         "../scripts/evaluate_models.py"
+
+
+rule scene_sheet:
+    input:
+        shapes=expand("results/library/{kind}", kind=config["library"]["kinds"]),
+        points=expand("results/preprocess/library/{kind}", kind=config["library"]["kinds"]),
+        scenes=expand("results/scenes/{kind}", kind=config["library"]["kinds"]),
+    output:
+        "results/scenes/sheet.png",
+    log:
+        "logs/scene_sheet.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/scene_sheet.py"

@@ -262,3 +262,14 @@ def test_sheet_from_dir_without_shapes_raises(tmp_path):
     assert not (tmp_path / "out.png").exists()
     with pytest.raises(FameError):
         render.sheet_from_dir(tmp_path / "missing", tmp_path / "out.png")
+
+
+def test_sheet_overlay_draws_dots_in_their_colour(tmp_path):
+    shape = simple_chair("overlay")
+    seat_top = shape.part_mesh(0).vertices
+    dots = (seat_top, np.tile(render.LABEL_COLOURS["hanging"], (len(seat_top), 1)))
+    out = tmp_path / "o.png"
+    render.render_sheet([shape], out, tile=200, overlays=[dots])
+    pixels = read_png(out)[:150]  # the tile's picture, above its caption and the legend
+    assert colour_mask(pixels, render.LABEL_COLOURS["hanging"], 6).sum() > 20
+    assert colour_mask(pixels, render.LABEL_COLOURS["sitting"], 3).sum() == 0  # ghost is grey

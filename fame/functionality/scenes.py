@@ -148,3 +148,39 @@ def write_scenes(shape_dir, points_dir, out_dir, log=print) -> int:
         write_json(Path(out_dir) / f"{path.stem}.json", scene)
         log(f"{scene['id']}: {[it['type'] for it in scene['interactions']]}")
     return len(files)
+
+
+def scene_overlay(scene, cloud):
+    """Points of a scene's patches and their colours (label colour, darker for low weight)."""
+    from ..render import label_colour
+
+    pts, rgb = [], []
+    for it in scene["interactions"]:
+        w = dense_weights(it, len(cloud))
+        keep = w > 0
+        strength = (w[keep] / w[keep].max()) ** 0.5
+        colour = np.asarray(label_colour(it["type"]))
+        pts.append(cloud.points[keep])
+        rgb.append(0.25 + (colour - 0.25) * strength[:, None])
+    return np.concatenate(pts), np.concatenate(rgb)
+
+
+def scene_sheet(shape_dirs, points_dirs, scene_dirs, png, per_kind=2) -> int:
+    """A contact sheet of the first scenes of every kind: patches as coloured dots."""
+    from pathlib import Path
+
+    from ..render import render_sheet
+    from ..sampling import load_points
+    from ..schemas import read_json
+    from ..shape import load_shape
+
+    shapes, overlays = [], []
+    for sdir, pdir, cdir in zip(shape_dirs, points_dirs, scene_dirs, strict=True):
+        for path in sorted(Path(sdir).glob("*.json"))[:per_kind]:
+            shapes.append(load_shape(path))
+            cloud = load_points(Path(pdir) / f"{path.stem}.points.ply")
+            overlays.append(scene_overlay(read_json(Path(cdir) / f"{path.stem}.json", "scene"),
+                                          cloud))
+    render_sheet(shapes, png, columns=6, title="simulated interactions: functional patches",
+                 overlays=overlays)
+    return len(shapes)
