@@ -4,7 +4,8 @@ A model (seed 4.1.1, Appendix A) holds, per *proto-patch* (one interaction type
 common to the category), the unary descriptors of the training patches (one
 histogram per point property) and, per pair of proto-patches, their binary
 descriptors (histograms of the relative height and horizontal distance of point
-pairs). On a new (partial) shape a weight field ``W`` (n points × m
+pairs), also between each proto-patch and the whole shape (index ``m``, a
+fixed context patch of uniform weight). On a new (partial) shape a weight field ``W`` (n points × m
 proto-patches, columns on the simplex) is first predicted from point properties
 by per-proto-patch likelihood ratios, then refined by exponentiated gradient
 descent of ``d = d_u + d_b`` against the nearest training descriptors. The
@@ -26,16 +27,16 @@ BINS = 8
 #: Binary properties: relative height of point pairs, their horizontal distance.
 BINARY = ("delta_height", "horizontal_distance", "delta_lateral", "delta_depth")
 #: Points sub-sampled for binary descriptors.
-PAIR_SAMPLES = 64
+PAIR_SAMPLES = 48
 #: Refinement steps and step size of the exponentiated gradient.
-STEPS, STEP_SIZE = 8, 0.5
+STEPS, STEP_SIZE = 6, 0.5
 #: Temperature of the initial prediction: higher spreads a patch more evenly.
 TEMPERATURE = 2.0
 #: Share of training shapes of a category that must show an interaction for it
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
 #: Model format version.
-VERSION = 2
+VERSION = 3
 
 
 def unary_onehot(features):
@@ -183,7 +184,8 @@ class CategoryModel:
                 grad[:, i] += onehot @ (2 * au[i][:, None] * diff).ravel()
             bterms = np.zeros((len(pairs), len(BINARY)))
             for p, (i, j) in enumerate(pairs):
-                wi, wj = W[sample, i], W[sample, j]
+                whole = j == m  # the whole (partial) shape as a fixed context patch
+                wi, wj = W[sample, i], (np.ones(s) if whole else W[sample, j])
                 D = binary_descriptor(pairs_onehot, wi, wj)
                 N = self._nearest(self.binary[i, j], D, exclude.get(("b", i, j)))
                 diff = D - N
@@ -192,7 +194,8 @@ class CategoryModel:
                 si, sj = max(wi.sum(), 1e-12), max(wj.sum(), 1e-12)
                 G = (pairs_onehot @ g).reshape(s, s)  # d(distance)/d(pair weight)
                 grad[sample, i] += G @ (wj / sj) / si
-                grad[sample, j] += G.T @ (wi / si) / sj
+                if not whole:
+                    grad[sample, j] += G.T @ (wi / si) / sj
             if step == STEPS:
                 break
             scale = np.abs(grad).max(axis=0, keepdims=True) + 1e-12

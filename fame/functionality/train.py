@@ -13,6 +13,10 @@ from .properties import NAMES, ShapeProperties
 from .scenes import dense_weights
 
 
+#: Key of the whole shape among an example's patches (the binary context patch).
+WHOLE = "whole_shape"
+
+
 @dataclass
 class Example:
     """One training shape: its categories, properties and true patches."""
@@ -31,6 +35,7 @@ def make_example(shape, cloud, scene) -> Example:
     _, feats = props.features()
     n = len(cloud)
     patches = {it["type"]: dense_weights(it, n) for it in scene["interactions"]}
+    patches[WHOLE] = np.full(n, 1.0 / n)
     spaces = {it["type"]: None if it["space"] is None else np.array([it["space"]["lo"],
                                                                     it["space"]["hi"]])
               for it in scene["interactions"]}
@@ -96,11 +101,12 @@ def train_category(category, examples, log=None) -> CategoryModel:
     rows_u = {t: [e for e in ins if t in e.patches] for t in types}
     unary = [np.stack([_unary(e, t) for e in rows_u[t]]) for t in types]
     binary, rows_b = {}, {}
+    context = types + [WHOLE]  # index len(types): the whole shape, a fixed context patch
     for i in range(len(types)):
-        for j in range(i + 1, len(types)):
-            rows = [e for e in ins if types[i] in e.patches and types[j] in e.patches]
+        for j in range(i + 1, len(context)):
+            rows = [e for e in ins if types[i] in e.patches and context[j] in e.patches]
             if rows:
-                binary[i, j] = np.stack([_binary(e, types[i], types[j]) for e in rows])
+                binary[i, j] = np.stack([_binary(e, types[i], context[j]) for e in rows])
                 rows_b[i, j] = rows
     n_terms = len(types) * len(NAMES) + len(binary) * len(BINARY)
     model = CategoryModel(category, types, unary, binary, _ratio(ins, types),
@@ -159,8 +165,8 @@ def model_summary(model) -> dict:
     from .model import BINARY
 
     names = [f"{t}:{n}" for t in model.patch_types for n in NAMES]
-    names += [f"{model.patch_types[i]}-{model.patch_types[j]}:{b}" for i, j in model.binary
-              for b in BINARY]
+    context = model.patch_types + [WHOLE]
+    names += [f"{context[i]}-{context[j]}:{b}" for i, j in model.binary for b in BINARY]
     return {
         "format": "fame-model-summary/1",
         "category": model.category,
