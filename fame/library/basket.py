@@ -141,19 +141,7 @@ def _feet(parts, rng, v, d):
 
 
 def generate(rng, shape_id):
-    """Draw one basket.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one basket (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("basket")

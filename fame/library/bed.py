@@ -97,19 +97,7 @@ def _pillows(parts, rng, d, v):
 
 
 def generate(rng, shape_id):
-    """Draw one bed.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one bed (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("bed")

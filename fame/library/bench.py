@@ -134,19 +134,7 @@ def _arms(parts, rng, d, v):
 
 
 def generate(rng, shape_id):
-    """Draw one bench.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one bench (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("bench")

@@ -82,19 +82,7 @@ def _fill(parts, rng, v, case, column, doors):
 
 
 def generate(rng, shape_id):
-    """Draw one cabinet.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one cabinet (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     case = _case(rng, v)
     parts = PartList("cabinet")

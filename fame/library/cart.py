@@ -159,19 +159,7 @@ def _hooks(parts, rng, d, v, z_lo, z_hi):
 
 
 def generate(rng, shape_id):
-    """Draw one cart.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one cart (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng, shape_id)
     d = _dims(rng, v)
     parts = PartList("cart")

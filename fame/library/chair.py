@@ -216,19 +216,7 @@ _BACK = {"solid": _back_solid, "slatted": _back_slatted, "frame": _back_frame}
 
 
 def generate(rng, shape_id):
-    """Draw one chair.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one chair (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng, shape_id)
     d = _dims(rng, v)
     parts = PartList("chair")

@@ -114,19 +114,7 @@ def _rack(parts, rng, v):
 
 
 def generate(rng, shape_id):
-    """Draw one coat stand.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one coat stand (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     parts = PartList("coat_stand")
     (_pole if v["type"] == "pole" else _rack)(parts, rng, v)

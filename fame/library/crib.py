@@ -108,19 +108,7 @@ def _short_sides(parts, d, rails, v):
 
 
 def generate(rng, shape_id):
-    """Draw one crib.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one crib (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng)
     parts = PartList("crib")

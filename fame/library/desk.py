@@ -111,19 +111,7 @@ def _center_drawer(parts, rng, d, v, half_free):
 
 
 def generate(rng, shape_id):
-    """Draw one desk.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one desk (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("desk")

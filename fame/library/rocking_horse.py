@@ -245,19 +245,7 @@ def _footrests(parts, rng, d, v):
 
 
 def generate(rng, shape_id):
-    """Draw one rocking horse.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one rocking horse (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("rocking_horse", [])

@@ -158,19 +158,7 @@ _TYPE = {"bookcase": _bookcase, "frame": _frame, "ladder": _ladder, "low": _low}
 
 
 def generate(rng, shape_id):
-    """Draw one shelf.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one shelf (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng, shape_id)
     parts = PartList("shelf")
     _TYPE[v["type"]](parts, rng, v)

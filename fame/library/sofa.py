@@ -74,19 +74,7 @@ def _cushions(parts, rng, d, v):
 
 
 def generate(rng, shape_id):
-    """Draw one sofa.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one sofa (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("sofa")

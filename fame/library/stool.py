@@ -132,19 +132,7 @@ _BASE = {"splayed": _splayed, "straight": _straight, "none": _column}
 
 
 def generate(rng, shape_id):
-    """Draw one stool.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one stool (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("stool")

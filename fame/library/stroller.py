@@ -184,19 +184,7 @@ def _basket(parts, rng, d, below):
 
 
 def generate(rng, shape_id):
-    """Draw one stroller.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one stroller (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("stroller")

@@ -139,19 +139,7 @@ _BASE = {"four_legs": _four_legs, "shelf": _four_legs, "column": _column, "trest
 
 
 def generate(rng, shape_id):
-    """Draw one table.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one table (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     d = _dims(rng, v)
     parts = PartList("table")

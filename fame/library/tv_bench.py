@@ -70,19 +70,7 @@ def _fill(parts, rng, v, case, column, kind):
 
 
 def generate(rng, shape_id):
-    """Draw one tv bench.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        Source of every random choice.
-    shape_id : str
-        Id of the shape.
-
-    Returns
-    -------
-    fame.shape.Shape
-    """
+    """Draw one tv bench (the contract: :func:`fame.library.generate`)."""
     v = _variant(rng)
     height = rng.uniform(0.35, 0.6)
     z0 = base_height(rng, v["base"])
