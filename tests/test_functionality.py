@@ -229,7 +229,7 @@ def test_chair_model_proto_patches_and_alpha(training):
     assert {"grasping", "rolling"} <= set(models["cart"].patch_types)
     for model in models.values():
         assert model.alpha.min() >= 0 and model.alpha.sum() == pytest.approx(1)
-        assert len(model.unary) == len(model.patch_types)
+        assert len(model.unary) == len(model.patch_types) + 1  # plus the whole-shape context
         assert len(model.inside) == PER_KIND
         assert len(model.outside) == PER_KIND * (len(KINDS) - 1)
         assert (np.diff(model.inside) >= 0).all() and (np.diff(model.outside) >= 0).all()

@@ -36,7 +36,7 @@ TEMPERATURE = 2.0
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
 #: Model format version.
-VERSION = 3
+VERSION = 4
 
 
 def unary_onehot(features):
@@ -109,7 +109,8 @@ class CategoryModel:
     patch_types : list of str
         Interaction type of each proto-patch.
     unary : list of (t, F, BINS) float
-        Training unary descriptors per proto-patch.
+        Training unary descriptors per proto-patch, then (index ``m``) of the
+        whole training shapes, a fixed context patch.
     binary : dict
         ``(i, j) -> (t, len(BINARY), BINS)`` training binary descriptors per pair.
     ratio : (m, F * BINS) float
@@ -175,13 +176,16 @@ class CategoryModel:
         au, ab = self.term_weights()
         for step in range(STEPS + 1):
             grad = np.zeros_like(W)
-            uterms = np.zeros((m, nf))
-            for i in range(m):
-                H = (W[:, i] @ onehot).reshape(nf, BINS)
+            uterms = np.zeros((len(self.unary), nf))
+            for i in range(len(self.unary)):
+                whole = i == m  # the whole (partial) shape as a fixed context patch
+                w = np.full(len(onehot), 1 / len(onehot)) if whole else W[:, i]
+                H = (w @ onehot).reshape(nf, BINS)
                 N = self._nearest(self.unary[i], H, exclude.get(("u", i)))
                 diff = H - N
                 uterms[i] = (diff ** 2).sum(axis=1) / 2
-                grad[:, i] += onehot @ (2 * au[i][:, None] * diff).ravel()
+                if not whole:
+                    grad[:, i] += onehot @ (2 * au[i][:, None] * diff).ravel()
             bterms = np.zeros((len(pairs), len(BINARY)))
             for p, (i, j) in enumerate(pairs):
                 whole = j == m  # the whole (partial) shape as a fixed context patch
@@ -206,7 +210,7 @@ class CategoryModel:
 
     def term_weights(self):
         """Ω split into unary ``(m, F)`` and binary ``(pairs, len(BINARY))`` weights."""
-        m, nf = len(self.patch_types), len(NAMES)
+        m, nf = len(self.unary), len(NAMES)
         return (self.alpha[: m * nf].reshape(m, nf),
                 self.alpha[m * nf:].reshape(len(self.binary), len(BINARY)))
 
@@ -274,7 +278,7 @@ def load_model(path) -> CategoryModel:
         raise FameError(f"model version {version}, expected {VERSION}: retrain the models", path)
     missing = [k for k in ("category", "patch_types", "ratio", "alpha", "spaces", "inside",
                            "outside", "properties") if k not in data]
-    m = len(data.get("patch_types", []))
+    m = len(data.get("patch_types", [])) + 1  # the proto-patches and the whole-shape context
     missing += [f"unary_{i}" for i in range(m) if f"unary_{i}" not in data]
     if missing:
         raise FameError(f"model file lacks {missing}: retrain the models", path)

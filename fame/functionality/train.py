@@ -98,8 +98,8 @@ def train_category(category, examples, log=None) -> CategoryModel:
 
         raise FameError(f"no training shapes of category {category!r}")
     types = [t for t in LABELS if sum(t in e.patches for e in ins) >= PATCH_SHARE * len(ins)]
-    rows_u = {t: [e for e in ins if t in e.patches] for t in types}
-    unary = [np.stack([_unary(e, t) for e in rows_u[t]]) for t in types]
+    rows_u = {t: [e for e in ins if t in e.patches] for t in types + [WHOLE]}
+    unary = [np.stack([_unary(e, t) for e in rows_u[t]]) for t in types + [WHOLE]]
     binary, rows_b = {}, {}
     context = types + [WHOLE]  # index len(types): the whole shape, a fixed context patch
     for i in range(len(types)):
@@ -108,12 +108,13 @@ def train_category(category, examples, log=None) -> CategoryModel:
             if rows:
                 binary[i, j] = np.stack([_binary(e, types[i], context[j]) for e in rows])
                 rows_b[i, j] = rows
-    n_terms = len(types) * len(NAMES) + len(binary) * len(BINARY)
+    n_terms = len(unary) * len(NAMES) + len(binary) * len(BINARY)
     model = CategoryModel(category, types, unary, binary, _ratio(ins, types),
                           np.full(n_terms, 1 / n_terms), _spaces(ins, types))
 
     def leave_out(e):
-        ex = {("u", i): rows_u[t].index(e) for i, t in enumerate(types) if e in rows_u[t]}
+        ex = {("u", i): rows_u[t].index(e) for i, t in enumerate(types + [WHOLE])
+              if e in rows_u[t]}
         ex.update({("b", i, j): rows.index(e) for (i, j), rows in rows_b.items() if e in rows})
         return ex
 
@@ -164,8 +165,8 @@ def model_summary(model) -> dict:
     """A JSON summary of a model: proto-patches, Ω and the score distributions."""
     from .model import BINARY
 
-    names = [f"{t}:{n}" for t in model.patch_types for n in NAMES]
     context = model.patch_types + [WHOLE]
+    names = [f"{t}:{n}" for t in context for n in NAMES]
     names += [f"{context[i]}-{context[j]}:{b}" for i, j in model.binary for b in BINARY]
     return {
         "format": "fame-model-summary/1",
