@@ -114,13 +114,14 @@ def cmd_score(args):
 
 
 def cmd_label(args):
-    from .functionality.scoring import best_category, label_parts, load_models, score_shape
+    from .functionality.scoring import load_models, shape_labels
 
     models = load_models(args.models)
     shape, props = _shape_properties(args.shape)
-    known = [c for c in shape.categories if c in models]
-    category = known[0] if known else best_category(score_shape(models, props))
-    result = {"id": shape.id, **label_parts(models[category], props, shape.parts)}
+    if args.predict:  # ignore the shape's own labels
+        for p in shape.parts:
+            p.label = None
+    result = shape_labels(shape, props, models)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -196,6 +197,8 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("label", help="functionality labels of a shape's parts")
     s.add_argument("shape")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
+    s.add_argument("--predict", action="store_true",
+                   help="predict labels even if the shape carries its own")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=cmd_label)
 

@@ -35,11 +35,11 @@ def library_targets():
 
 
 def shape_targets():
-    """Points, contacts and groups of every parent and imported shape."""
+    """Points, contacts, labels and groups of every parent and imported shape."""
     return expand(
         "results/shapes/{id}.{artefact}",
         id=SHAPE_IDS,
-        artefact=["points.ply", "contacts.json", "groups.json"],
+        artefact=["points.ply", "contacts.json", "labels.json", "groups.json"],
     )
 
 

@@ -64,11 +64,28 @@ rule contacts:
         "../scripts/contacts.py"
 
 
+rule label:
+    input:
+        shape="results/shapes/{id}.json",
+        mesh="results/shapes/{id}.ply",
+        points="results/shapes/{id}.points.ply",
+        models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
+    output:
+        "results/shapes/{id}.labels.json",
+    log:
+        "logs/label/{id}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/label.py"
+
+
 rule groups:
     input:
         shape="results/shapes/{id}.json",
         mesh="results/shapes/{id}.ply",
         contacts="results/shapes/{id}.contacts.json",
+        labels="results/shapes/{id}.labels.json",
     output:
         "results/shapes/{id}.groups.json",
     log:

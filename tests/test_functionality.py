@@ -441,8 +441,15 @@ def test_cli_label(saved, capsys):
     shape = saved["shape"]
     code, out, err = run(capsys, "label", saved["path"], "--models", saved["models"], "--json")
     assert code == 0, err
+    given = json.loads(out)
+    assert given["source"] == "given" and given["labels"]["0"] == shape.parts[0].label
+    code, out, err = run(capsys, "label", saved["path"], "--models", saved["models"], "--json",
+                         "--predict")
+    assert code == 0, err
     result = json.loads(out)
+    validate(result, "labels")
     assert result["id"] == shape.id and result["category"] == "chair"
+    assert result["source"] == "predicted"
     labels = {int(k): v for k, v in result["labels"].items()}
     assert sorted(labels) == shape.part_ids
     for p in shape.parts:

@@ -132,3 +132,31 @@ def label_parts(model, props, parts) -> dict:
             labels[int(p)] = model.patch_types[best] if ok else None
             weights[int(p)] = {t: s[p] for t, s in zip(model.patch_types, sums)}
     return {"category": model.category, "labels": labels, "weights": weights}
+
+
+def shape_labels(shape, props, models) -> dict:
+    """The labels artefact of a shape: its own labels if it has any, else predicted.
+
+    A shape that carries labels (a procedural shape, or one the user labelled)
+    keeps them (``source: given``); otherwise the model of its category, or of
+    the best-scoring category when it has none, predicts them
+    (``source: predicted``, with the per-part patch weights).
+    """
+    given = {p.id: p.label for p in shape.parts}
+    if any(label is not None for label in given.values()):
+        return {"format": "fame-labels/1", "id": shape.id, "source": "given", "category": None,
+                "labels": {str(k): v for k, v in given.items()}, "weights": {}}
+    known = [c for c in shape.categories if c in models]
+    category = known[0] if known else best_category(score_shape(models, props))
+    result = label_parts(models[category], props, shape.parts)
+    return {"format": "fame-labels/1", "id": shape.id, "source": "predicted",
+            "category": category,
+            "labels": {str(k): v for k, v in result["labels"].items()},
+            "weights": {str(k): v for k, v in result["weights"].items()}}
+
+
+def apply_labels(shape, labels: dict):
+    """Set the parts' labels of ``shape`` from a labels artefact (in place); return it."""
+    for p in shape.parts:
+        p.label = labels["labels"].get(str(p.id))
+    return shape
