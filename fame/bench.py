@@ -37,7 +37,7 @@ def largest_ikea_bookcase():
     import json
 
     from .importer import import_shape
-    from .realdata import ikea_models
+    from .datasets import ikea_models
     from .shape import load_shape
 
     models = [m for m in ikea_models()

@@ -17,7 +17,7 @@ def eval_contacts(data=None) -> dict:
     from .errors import FameError as _E
     from .importer import import_shape
     from .preprocess import PreprocessParams, contacts
-    from .realdata import ikea_models, manifest_connections
+    from .datasets import ikea_models, manifest_connections
     from .shape import load_shape
 
     models = ikea_models(data)

@@ -131,7 +131,7 @@ def ikea(models, data=None) -> dict:
 
     from ..errors import FameError
     from ..importer import import_shape
-    from ..realdata import ikea_models
+    from ..datasets import ikea_models
     from ..shape import load_shape
 
     models_dirs = ikea_models(data)
