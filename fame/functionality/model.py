@@ -36,7 +36,7 @@ TEMPERATURE = 2.0
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
 #: Model format version.
-VERSION = 4
+VERSION = 5
 
 
 def unary_onehot(features):
@@ -123,6 +123,9 @@ class CategoryModel:
         diagonal units (NaN where the interaction has none).
     inside, outside : (k,) float
         Sorted scores of the training shapes inside / outside the category.
+    label_threshold : float
+        Share of a patch's largest part sum that labels a part (chosen on the
+        training shapes; the thesis's 0.5 by default).
     """
 
     category: str
@@ -134,6 +137,7 @@ class CategoryModel:
     spaces: np.ndarray
     inside: np.ndarray = field(default_factory=lambda: np.zeros(0))
     outside: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    label_threshold: float = 0.5
 
     # ----------------------------------------------------------------- scoring
     def predict_initial(self, onehot):
@@ -246,7 +250,8 @@ def save_model(model: CategoryModel, path) -> None:
     arrays = {"version": np.array(VERSION), "category": np.array(model.category),
               "patch_types": np.array(model.patch_types), "ratio": model.ratio,
               "alpha": model.alpha, "spaces": model.spaces, "inside": model.inside,
-              "outside": model.outside, "properties": np.array(NAMES)}
+              "outside": model.outside, "properties": np.array(NAMES),
+              "label_threshold": np.array(model.label_threshold)}
     for i, u in enumerate(model.unary):
         arrays[f"unary_{i}"] = u
     for (i, j), b in model.binary.items():
@@ -277,7 +282,7 @@ def load_model(path) -> CategoryModel:
     if version != VERSION:
         raise FameError(f"model version {version}, expected {VERSION}: retrain the models", path)
     missing = [k for k in ("category", "patch_types", "ratio", "alpha", "spaces", "inside",
-                           "outside", "properties") if k not in data]
+                           "outside", "properties", "label_threshold") if k not in data]
     m = len(data.get("patch_types", [])) + 1  # the proto-patches and the whole-shape context
     missing += [f"unary_{i}" for i in range(m) if f"unary_{i}" not in data]
     if missing:
@@ -291,4 +296,5 @@ def load_model(path) -> CategoryModel:
             binary[int(i), int(j)] = value
     return CategoryModel(str(data["category"]), [str(t) for t in data["patch_types"]],
                          [data[f"unary_{i}"] for i in range(m)], binary, data["ratio"],
-                         data["alpha"], data["spaces"], data["inside"], data["outside"])
+                         data["alpha"], data["spaces"], data["inside"], data["outside"],
+                         float(data["label_threshold"]))

@@ -14,11 +14,7 @@ import numpy as np
 from ..errors import FameError
 from .model import load_model
 
-#: A part is labelled when a patch's weight sum on it reaches this share of the
-#: patch's largest per-part sum (the thesis's 0.5, taken relative so that a patch
-#: spread over symmetric parts, such as four legs, labels all of them).
-LABEL_THRESHOLD = 0.5
-#: ... and at least this absolute share of the patch's weight.
+#: A part is labelled only if a patch puts at least this share of its weight on it.
 LABEL_MINIMUM = 0.05
 
 
@@ -104,13 +100,7 @@ def label_units(parts):
 
 
 def label_parts(model, props, parts) -> dict:
-    """Part labels from a model's patches (seed 3.1.3).
-
-    Each part takes the type of the patch with the largest weight sum on it, if
-    that sum reaches :data:`LABEL_THRESHOLD` of the patch's largest sum and
-    :data:`LABEL_MINIMUM` in absolute terms, else it stays unlabeled. Symmetric
-    parts count as one unit (their sums are added), as the thesis keeps them
-    together.
+    """Part labels from a model's patches (seed 3.1.3); see :func:`labels_from_weights`.
 
     Parameters
     ----------
@@ -119,19 +109,40 @@ def label_parts(model, props, parts) -> dict:
     """
     _, feats = props.features()
     ev = model.evaluate(feats, props.points)
+    labels, weights = labels_from_weights(model, ev.W, props.part, parts)
+    return {"category": model.category, "labels": labels, "weights": weights}
+
+
+def labels_from_weights(model, W, point_part, parts, threshold=None):
+    """Part labels from patch weights.
+
+    Symmetric parts form one unit (their weight sums are added), as the thesis
+    keeps them together. A unit takes the type of the patch with the largest
+    weight sum on it if that sum is at least :data:`LABEL_MINIMUM` and at least
+    ``threshold`` (default: the model's, learned on its training shapes; the
+    thesis uses 0.5) of that patch's largest unit sum; else it stays unlabeled.
+
+    Returns
+    -------
+    labels : dict
+        Part id -> label or ``None``.
+    weights : dict
+        Part id -> {patch type: weight sum on the part}.
+    """
+    threshold = model.label_threshold if threshold is None else threshold
     part_ids = [p.id for p in parts]
-    sums = patch_part_sums(ev.W, part_ids, props.part)
+    sums = patch_part_sums(W, part_ids, point_part)
     units = label_units(parts)
     unit_sums = np.array([[sum(s[p] for p in unit) for s in sums] for unit in units])
     tops = unit_sums.max(axis=0) if len(units) else np.zeros(len(sums))
     labels, weights = {}, {}
     for unit, per in zip(units, unit_sums):
         best = int(np.argmax(per))
-        ok = per[best] >= LABEL_MINIMUM and per[best] >= LABEL_THRESHOLD * tops[best]
+        ok = per[best] >= LABEL_MINIMUM and per[best] >= threshold * tops[best]
         for p in unit:
             labels[int(p)] = model.patch_types[best] if ok else None
             weights[int(p)] = {t: s[p] for t, s in zip(model.patch_types, sums)}
-    return {"category": model.category, "labels": labels, "weights": weights}
+    return labels, weights
 
 
 def shape_labels(shape, props, models) -> dict:

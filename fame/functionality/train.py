@@ -27,6 +27,7 @@ class Example:
     features: np.ndarray
     patches: dict  # interaction type -> (n,) weights
     spaces: dict  # interaction type -> (2, 3) relative box or None
+    parts: list  # the shape's parts, with their true labels
 
 
 def make_example(shape, cloud, scene) -> Example:
@@ -39,7 +40,8 @@ def make_example(shape, cloud, scene) -> Example:
     spaces = {it["type"]: None if it["space"] is None else np.array([it["space"]["lo"],
                                                                     it["space"]["hi"]])
               for it in scene["interactions"]}
-    return Example(shape.id, list(shape.categories), props, feats, patches, spaces)
+    return Example(shape.id, list(shape.categories), props, feats, patches, spaces,
+                   list(shape.parts))
 
 
 def _unary(example, t):
@@ -81,6 +83,29 @@ def _fisher(terms, inside):
     gap = (b.mean(axis=0) - a.mean(axis=0)) / (a.std(axis=0) + b.std(axis=0) + 1e-6)
     w = gap.clip(min=0.05)
     return w / w.sum()
+
+
+#: Label thresholds tried on the training shapes.
+LABEL_THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7)
+
+
+def _label_threshold(model, pairs) -> float:
+    """The label threshold that labels the category's training shapes best.
+
+    Ties go to the value closest to the thesis's 0.5.
+    """
+    from .scoring import labels_from_weights
+
+    def accuracy(t):
+        ok = n = 0
+        for e, ev in pairs:
+            labels, _ = labels_from_weights(model, ev.W, e.props.part, e.parts, t)
+            for p in e.parts:
+                ok += labels[p.id] == (p.label if p.label in model.patch_types else None)
+                n += 1
+        return ok / max(n, 1)
+
+    return max(LABEL_THRESHOLDS, key=lambda t: (accuracy(t), -abs(t - 0.5)))
 
 
 def train_category(category, examples, log=None) -> CategoryModel:
@@ -125,12 +150,15 @@ def train_category(category, examples, log=None) -> CategoryModel:
     evals = evaluate_all()
     model.alpha = _fisher(np.array([np.r_[v.unary_terms.ravel(), v.binary_terms.ravel()]
                                     for v in evals]), inside)
-    scores = np.array([v.score for v in evaluate_all()])
+    evals = evaluate_all()
+    scores = np.array([v.score for v in evals])
     model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
+    model.label_threshold = _label_threshold(
+        model, [(e, v) for e, v, k in zip(examples, evals, inside) if k])
     if log:
         log(f"{category}: {len(ins)} shapes, proto-patches {types}, "
             f"inside median {np.median(model.inside):.3f}, outside median "
-            f"{np.median(model.outside):.3f}")
+            f"{np.median(model.outside):.3f}, label threshold {model.label_threshold}")
     return model
 
 
@@ -174,6 +202,7 @@ def model_summary(model) -> dict:
         "proto_patches": model.patch_types,
         "training_patches": [int(len(u)) for u in model.unary],
         "alpha": dict(zip(names, np.round(model.alpha, 5).tolist())),
+        "label_threshold": model.label_threshold,
         "inside_scores": np.round(model.inside, 5).tolist(),
         "outside_scores": np.round(model.outside, 5).tolist(),
     }
