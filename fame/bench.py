@@ -94,13 +94,13 @@ def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
         ``one_category_ms`` (median over categories and repeats, whole and
         partial shapes) and ``all_categories_ms`` (all models on one shape).
     """
-    from .functionality.evaluation import shape_properties
+    from .functionality.properties import ShapeProperties
     from .functionality.scoring import load_models
     from .library import generate
 
     models = load_models(models_dir)
     shape = generate("chair", 1, 0)
-    props = shape_properties(shape)
+    props = ShapeProperties.of_shape(shape)
     partial = shape.part_ids[: max(2, len(shape.part_ids) // 2)]
     one = []
     for parts in (None, partial):

@@ -81,13 +81,12 @@ def cmd_inspect(args):
 
 
 def _shape_properties(path):
-    """A shape, its analysis points and their properties (default sampling)."""
+    """A shape and the properties of its default analysis points."""
     from .functionality.properties import ShapeProperties
-    from .preprocess import PreprocessParams, sample
     from .shape import load_shape
 
     shape = load_shape(path)
-    return shape, ShapeProperties.from_cloud(sample(shape, PreprocessParams()))
+    return shape, ShapeProperties.of_shape(shape)
 
 
 def _parse_parts(text, shape):

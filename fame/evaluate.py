@@ -14,7 +14,6 @@ def eval_contacts(data=None) -> dict:
     contacts with default parameters, and reports how many relation graphs are
     connected and how many manifest connections are edges of the graph.
     """
-    from .errors import FameError as _E
     from .importer import import_shape
     from .preprocess import PreprocessParams, contacts
     from .datasets import ikea_models, manifest_connections
@@ -29,7 +28,7 @@ def eval_contacts(data=None) -> dict:
         for model in models:
             try:
                 shape = load_shape(import_shape(model, tmp))
-            except _E as exc:
+            except FameError as exc:
                 failed.append({"model": model.name, "error": str(exc)})
                 continue
             c = contacts(shape, params)

@@ -27,13 +27,6 @@ def roc_auc(positive, negative) -> float:
     return float(greater + ties / 2)
 
 
-def shape_properties(shape, points=2048, seed=0):
-    """Properties of a shape's default analysis points."""
-    from ..sampling import sample_points
-
-    return ShapeProperties.from_cloud(sample_points(shape, points, 16, seed))
-
-
 def all_scores(models, props, parts=None):
     """Raw and normalised scores of every model, ``{category: (raw, normalised)}``."""
     mask, feats = props.features(parts)
@@ -58,7 +51,7 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
     for c in cats:
         for i in range(count):
             shape = generate(c, seed, i)
-            props = shape_properties(shape)
+            props = ShapeProperties.of_shape(shape)
             scores = all_scores(models, props)
             labels = label_parts(models[c], props, shape.parts)["labels"]
             for p in shape.parts:
@@ -115,7 +108,7 @@ def hybrids(models, seed=2, per_pair=2) -> dict:
             continue
         for i in range(per_pair):
             shape, pa, pb = hybrid(generate(ca, seed, i), generate(cb, seed, i), f"{ca}_{cb}_{i}")
-            props = shape_properties(shape)
+            props = ShapeProperties.of_shape(shape)
             whole = all_scores(models, props)
             for cat, own in ((ca, pa), (cb, pb)):
                 part_score = all_scores({cat: models[cat]}, props, own)[cat][0]
@@ -147,7 +140,7 @@ def ikea(models, data=None) -> dict:
             truth = [c for c in shape.categories if c in models]
             if not truth:
                 continue
-            scores = all_scores(models, shape_properties(shape))
+            scores = all_scores(models, ShapeProperties.of_shape(shape))
             rows.append({"model": model_dir.name, "category": truth[0], "predicted": top1(scores)})
     hits = sum(r["category"] == r["predicted"] for r in rows)
     return {"ikea_top1": hits / len(rows) if rows else None, "ikea": rows}

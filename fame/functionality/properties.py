@@ -67,6 +67,13 @@ class ShapeProperties:
     fixed: np.ndarray
 
     @classmethod
+    def of_shape(cls, shape) -> "ShapeProperties":
+        """Properties of a shape's default analysis points (see :mod:`fame.preprocess`)."""
+        from ..preprocess import PreprocessParams, sample
+
+        return cls.from_cloud(sample(shape, PreprocessParams()))
+
+    @classmethod
     def from_cloud(cls, cloud) -> "ShapeProperties":
         """Compute the part-wise properties of a :class:`fame.sampling.PointCloud`."""
         fixed = np.empty((len(cloud), 4))

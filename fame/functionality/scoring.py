@@ -75,9 +75,10 @@ def score_shape(models, props, parts=None, part_ids=None) -> dict:
         All part ids of the shape, to report parts that carry no points.
     """
     present = set(np.unique(props.part).tolist())
-    kept = set(parts) if parts is not None else set(part_ids) if part_ids is not None else present
-    empty = sorted(kept - present) if part_ids is None else sorted(
-        (set(part_ids) & kept) - present)
+    kept = set(parts if parts is not None else part_ids if part_ids is not None else present)
+    if part_ids is not None:
+        kept &= set(part_ids)
+    empty = sorted(kept - present)
     if not kept & present:
         raise FameError(f"none of the parts {sorted(kept)} carries points")
     keep = None if parts is None else sorted(kept & present)

@@ -17,7 +17,7 @@ from .scenes import dense_weights
 WHOLE = "whole_shape"
 
 
-@dataclass
+@dataclass(eq=False)
 class Example:
     """One training shape: its categories, properties and true patches."""
 
