@@ -21,6 +21,7 @@ include: "rules/common.smk"
 include: "rules/library.smk"
 include: "rules/preprocess.smk"
 include: "rules/models.smk"
+include: "rules/matching.smk"
 
 
 rule all:
@@ -29,3 +30,4 @@ rule all:
         library_targets(),
         shape_targets(),
         model_targets(),
+        matching_targets(),

@@ -30,3 +30,8 @@ models:
   heldout_seed: 1
   heldout_count: 10
   real_data: true
+
+# The partial-matching experiment (seed chapter 5): hybrids of the parents, every search.
+matching:
+  hybrids: data/hybrids.yaml
+  repeats: 3

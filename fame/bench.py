@@ -82,7 +82,8 @@ def bench_preprocess(repeats: int = 5) -> dict:
 
 def run(what: str, repeats: int = 5) -> dict:
     """Run the benchmark ``what``."""
-    return {"preprocess": bench_preprocess, "score": bench_score}[what](repeats)
+    return {"preprocess": bench_preprocess, "score": bench_score,
+            "matching": bench_matching}[what](repeats)
 
 
 def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
@@ -118,3 +119,23 @@ def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
             "one_category_max_ms": round(max(one) * 1000, 2),
             "all_categories_ms": round(median_seconds(all_categories, repeats) * 1000, 2),
             "categories": len(models), "points": int(len(props.points)), "repeats": repeats}
+
+
+def bench_matching(repeats: int = 5, models_dir="results/models", recipes="data/hybrids.yaml",
+                   parents="data/parents") -> dict:
+    """The partial-matching experiment (:mod:`fame.functionality.experiment`) as a benchmark.
+
+    Returns
+    -------
+    dict
+        ``shapes`` (per hybrid and search: s_p, s_m, seconds as medians of
+        ``repeats`` runs, evaluations, best partial shapes) and ``summary``
+        (the targets, measured).
+    """
+    from .functionality import experiment
+    from .functionality.scoring import load_models
+    from .preprocess import PreprocessParams
+
+    models = load_models(models_dir)
+    hybrids = experiment.make_hybrids(experiment.load_recipes(recipes), parents)
+    return experiment.run(hybrids, models, PreprocessParams(), repeats)

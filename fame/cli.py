@@ -124,6 +124,31 @@ def cmd_label(args):
     print(json.dumps(result, indent=None if args.json else 1))
 
 
+def cmd_match(args):
+    from .atomic import write_json
+    from .contacts import relation_graph
+    from .functionality.matching import match_shape, scores_artefact
+    from .functionality.scoring import load_models
+    from .preprocess import PreprocessParams, contacts, read_contacts
+    from .schemas import validate
+
+    models = load_models(args.models)
+    shape, props = _shape_properties(args.shape)
+    data = read_contacts(args.contacts) if args.contacts else contacts(shape, PreprocessParams())
+    if args.contacts and set(data["graph"]["nodes"]) != set(shape.part_ids):
+        raise FameError(f"contacts are of parts {sorted(data['graph']['nodes'])}, the shape has "
+                        f"{shape.part_ids}", args.contacts)
+    categories = [c.strip() for c in args.categories.split(",") if c.strip()] \
+        if args.categories else None
+    result, ps = match_shape(shape, props, relation_graph(data), models, args.method,
+                             args.width, args.start_parts, categories)
+    artefact = scores_artefact(ps, result)
+    validate(artefact, "scores")
+    if args.output:
+        write_json(args.output, artefact)
+    print(json.dumps(artefact, indent=None if args.json else 1))
+
+
 def cmd_bench(args):
     from . import bench
 
@@ -201,9 +226,28 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=cmd_label)
 
+    s = sub.add_parser("match", help="functionality partial matching: s_p, s_m and the best "
+                                     "partial shape per category")
+    s.add_argument("shape")
+    s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
+    s.add_argument("--method", default="reverse-beam",
+                   choices=["combinatorial", "reverse-beam", "forward-beam", "simplified", "exact"])
+    s.add_argument("--width", type=int, default=2, help="beam width w (beam searches)")
+    s.add_argument("--start-parts", type=int, default=3,
+                   help="n_parts: size of the forward beam's start subsets")
+    s.add_argument("--categories", default=None,
+                   help="categories to search, e.g. chair,desk (default: the parents', else "
+                        "the shape's, else all)")
+    s.add_argument("--contacts", default=None,
+                   help="the shape's contacts artefact (default: computed)")
+    s.add_argument("-o", "--output", default=None, help="also write the scores artefact here")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_match)
+
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
-    s.add_argument("what", choices=["preprocess", "score"],
-                   help="score reads the models of results/models (run snakemake first)")
+    s.add_argument("what", choices=["preprocess", "score", "matching"],
+                   help="score and matching read the models of results/models (run snakemake "
+                        "first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.add_argument("--repeats", type=int, default=5)
     s.set_defaults(func=cmd_bench)

@@ -104,6 +104,24 @@ class Shape:
         used, inverse = np.unique(faces, return_inverse=True)
         return trimesh.Trimesh(self.vertices[used], inverse.reshape(-1, 3), process=False)
 
+    def subset(self, part_ids, shape_id: str | None = None) -> "Shape":
+        """A new shape of some of the parts (a partial shape), vertices reindexed.
+
+        Raises
+        ------
+        FameError
+            If ``part_ids`` is empty or names unknown parts.
+        """
+        keep_ids = set(part_ids)
+        unknown = sorted(keep_ids - set(self.part_ids))
+        if unknown or not keep_ids:
+            raise FameError(f"parts {sorted(keep_ids)} of {self.id}: unknown {unknown} or none")
+        keep = np.isin(self.face_part, list(keep_ids))
+        used, inverse = np.unique(self.faces[keep], return_inverse=True)
+        return Shape(shape_id or self.id, list(self.categories),
+                     [p for p in self.parts if p.id in keep_ids], self.vertices[used],
+                     inverse.reshape(-1, 3), self.face_part[keep], self.lineage, dict(self.meta))
+
     def mesh(self):
         """Return the whole mesh as a :class:`trimesh.Trimesh` (no processing)."""
         import trimesh

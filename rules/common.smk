@@ -50,3 +50,11 @@ def model_targets():
         "results/models/evaluation.json",
         "results/scenes/sheet.png",
     ]
+
+
+def matching_targets():
+    """The partial-matching experiment: its JSON, tables and sheets."""
+    if not config["matching"].get("hybrids"):
+        return []
+    return ["results/matching/experiment.json", "results/matching/tables.md",
+            "results/matching/sheets"]

@@ -118,3 +118,18 @@ properties:
         type: boolean
         default: true
         description: Also evaluate on the real IKEA models when they are present (FAME_REALDATA or shared/realdata beside the repository).
+  matching:
+    type: object
+    description: The partial-matching experiment (the seed's chapter 5) on two-parent hybrids of the parents (results/matching).
+    additionalProperties: false
+    default: {}
+    properties:
+      hybrids:
+        type: [string, "null"]
+        default: data/hybrids.yaml
+        description: YAML file of hybrid recipes (parent ids, part ids, placement); the parents are read from the parents folder. null skips the experiment (e.g. with other parents).
+      repeats:
+        type: integer
+        minimum: 1
+        default: 3
+        description: Runs of every search per hybrid; the reported seconds are their median.

@@ -1,8 +1,7 @@
 """Category functionality models: point properties, simulated scenes, models, scoring, CLI.
 
-A small training set (5 chairs, tables, carts and shelves of library seed 0) is
-built and the four category models are trained once for the whole module;
-held-out shapes come from library seed 1.
+The small training set and its four models are the session fixture
+``trained`` of ``conftest.py``; held-out shapes come from library seed 1.
 """
 
 import json
@@ -14,7 +13,6 @@ from fame.cli import main
 from fame.errors import FameError
 from fame.functionality.model import CategoryModel, load_model, save_model
 from fame.functionality.properties import NAMES, ShapeProperties, local_shape
-from fame.functionality.scenes import simulate
 from fame.functionality.scoring import label_parts, score_shape
 from fame.functionality.train import make_example, train_category
 from fame.library import generate
@@ -22,23 +20,15 @@ from fame.sampling import PointCloud, sample_points
 from fame.schemas import validate
 from fame.shape import save_shape
 
-KINDS = ("chair", "table", "cart", "shelf")
-PER_KIND = 5
+from conftest import TRAINED_KINDS as KINDS
+from conftest import TRAINED_PER_KIND as PER_KIND
 HELD_OUT = 4
 
 
 @pytest.fixture(scope="module")
-def training():
+def training(trained):
     """Shapes, clouds, scenes and examples of the training set, and the trained models."""
-    items = []
-    for kind in KINDS:
-        for i in range(PER_KIND):
-            shape = generate(kind, 0, i)
-            cloud = sample_points(shape, 1024)
-            items.append((shape, cloud, simulate(shape, cloud)))
-    examples = [make_example(*item) for item in items]
-    models = {kind: train_category(kind, examples) for kind in KINDS}
-    return {"items": items, "examples": examples, "models": models}
+    return trained
 
 
 @pytest.fixture(scope="module")

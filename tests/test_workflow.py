@@ -38,6 +38,10 @@ def workdir(tmp_path):
     config["inputs"] = [{"id": "imported", "path": str(parts), "category": "chair"}]
     config["preprocess"]["contact_samples"] = 5000
     config["models"] = {"heldout_seed": 1, "heldout_count": 2, "real_data": False}
+    recipes = {"hybrids": [{"id": "chair_table", "a": "chair_a", "parts_a": [0, 1, 2, 3, 4, 5],
+                            "b": "table_a", "parts_b": [0, 1, 2, 3, 4], "place": "beside"}]}
+    (tmp_path / "hybrids.yaml").write_text(yaml.safe_dump(recipes))
+    config["matching"] = {"hybrids": str(tmp_path / "hybrids.yaml"), "repeats": 1}
     (tmp_path / "config.yaml").write_text(yaml.safe_dump(config))
     return tmp_path
 
@@ -63,6 +67,13 @@ def test_workflow_runs_and_resumes(workdir):
     lib = res / "preprocess" / "library" / "table"
     assert sorted(p.name for p in lib.glob("*.groups.json")) == [
         "table_0000.groups.json", "table_0001.groups.json"]
+    experiment = json.loads((res / "matching" / "experiment.json").read_text())
+    assert [s["id"] for s in experiment["shapes"]] == ["chair_table"]
+    assert set(experiment["shapes"][0]["methods"]) >= {"combinatorial", "reverse-beam-w2", "exact"}
+    scores = json.loads((res / "matching" / "scores" / "chair_table" / "exact.json").read_text())
+    assert scores["format"] == "fame-scores/1" and scores["id"] == "chair_table"
+    assert "Table 5.9" in (res / "matching" / "tables.md").read_text()
+    assert (res / "matching" / "sheets" / "chair_table.png").exists()
     again = snakemake(workdir)
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr
 

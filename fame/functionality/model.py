@@ -35,8 +35,12 @@ TEMPERATURE = 2.0
 #: Share of training shapes of a category that must show an interaction for it
 #: to become a proto-patch.
 PATCH_SHARE = 0.5
+#: Floating-point type of the weight-field refinement (float32 halves its cost).
+DTYPE = np.float32
+#: Least share of points a functional space may hold and still be free.
+SPACE_TOLERANCE = 0.03
 #: Model format version.
-VERSION = 5
+VERSION = 6
 
 
 def unary_onehot(features):
@@ -75,6 +79,40 @@ def binary_descriptor(onehot, wi, wj):
     if si <= 0 or sj <= 0:
         return np.zeros((len(BINARY), BINS))
     return (np.outer(wi / si, wj / sj).ravel() @ onehot).reshape(len(BINARY), BINS)
+
+
+@dataclass
+class Prepared:
+    """What every model needs of one (partial) shape, computed once.
+
+    Attributes
+    ----------
+    onehot : (k, F * BINS) float
+        Property bins of the points (:func:`unary_onehot`).
+    onehot_t : (F * BINS, k) float
+        Its transpose, contiguous.
+    whole : (F * BINS,) float
+        Their mean: the unary descriptor of the whole (partial) shape.
+    sample : (s,) int
+        Points of the binary descriptors (:func:`pair_sample`).
+    pairs3 : (s, s, len(BINARY) * BINS) float
+        Binary property bins of the sampled point pairs (:func:`pair_onehot`).
+    """
+
+    onehot: np.ndarray
+    onehot_t: np.ndarray
+    whole: np.ndarray
+    sample: np.ndarray
+    pairs3: np.ndarray
+
+
+def prepare(features, points) -> Prepared:
+    """The model-independent part of scoring a (partial) shape."""
+    onehot = unary_onehot(features).astype(DTYPE)
+    sample = pair_sample(len(points))
+    s = len(sample)
+    return Prepared(onehot, np.ascontiguousarray(onehot.T), onehot.mean(axis=0, dtype=np.float64),
+                    sample, pair_onehot(points, sample).reshape(s, s, -1).astype(DTYPE))
 
 
 @dataclass
@@ -126,6 +164,10 @@ class CategoryModel:
     label_threshold : float
         Share of a patch's largest part sum that labels a part (chosen on the
         training shapes; the thesis's 0.5 by default).
+    space_tolerance : (m,) float
+        Per proto-patch, the share of points its functional space may hold and
+        still count as free (learned from the category's training shapes, see
+        :func:`fame.functionality.train.space_tolerances`).
     """
 
     category: str
@@ -138,25 +180,14 @@ class CategoryModel:
     inside: np.ndarray = field(default_factory=lambda: np.zeros(0))
     outside: np.ndarray = field(default_factory=lambda: np.zeros(0))
     label_threshold: float = 0.5
+    space_tolerance: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     # ----------------------------------------------------------------- scoring
-    def predict_initial(self, onehot):
-        """Initial patch weights ``(k, m)`` from the per-proto-patch likelihood ratios."""
-        logits = onehot @ self.ratio.T / TEMPERATURE
-        logits -= logits.max(axis=0, keepdims=True)
-        w = np.exp(logits)
-        return w / w.sum(axis=0, keepdims=True)
-
-    def _nearest(self, descriptors, current, exclude):
-        """Per property, the training descriptor nearest to ``current``."""
-        d = ((descriptors - current[None]) ** 2).sum(axis=2)  # (t, props)
-        if exclude is not None and len(descriptors) > 1:  # leave one training shape out
-            d[exclude] = np.inf
-        best = d.argmin(axis=0)
-        return descriptors[best, np.arange(descriptors.shape[1])]
-
-    def evaluate(self, features, points, exclude=None) -> Evaluation:
+    def evaluate(self, features, points, exclude=None, prepared=None) -> Evaluation:
         """Locate the proto-patches on a (partial) shape and score it.
+
+        The refinement itself is :meth:`fame.functionality.bank.ModelBank.evaluate`
+        (a bank of this one model).
 
         Parameters
         ----------
@@ -168,49 +199,19 @@ class CategoryModel:
             Training descriptors to leave out of the nearest-neighbour search
             when a training shape is scored with its own model:
             ``{("u", i): row, ("b", i, j): row}``.
+        prepared : Prepared, optional
+            :func:`prepare` of the same features and points, to share the work
+            between the models scoring one (partial) shape.
         """
-        m, nf = len(self.patch_types), len(NAMES)
-        exclude = exclude or {}
-        onehot = unary_onehot(features)
-        W = self.predict_initial(onehot)
-        sample = pair_sample(len(points))
-        pairs_onehot = pair_onehot(points, sample)
-        s = len(sample)
-        pairs = list(self.binary)
-        au, ab = self.term_weights()
-        for step in range(STEPS + 1):
-            grad = np.zeros_like(W)
-            uterms = np.zeros((len(self.unary), nf))
-            for i in range(len(self.unary)):
-                whole = i == m  # the whole (partial) shape as a fixed context patch
-                w = np.full(len(onehot), 1 / len(onehot)) if whole else W[:, i]
-                H = (w @ onehot).reshape(nf, BINS)
-                N = self._nearest(self.unary[i], H, exclude.get(("u", i)))
-                diff = H - N
-                uterms[i] = (diff ** 2).sum(axis=1) / 2
-                if not whole:
-                    grad[:, i] += onehot @ (2 * au[i][:, None] * diff).ravel()
-            bterms = np.zeros((len(pairs), len(BINARY)))
-            for p, (i, j) in enumerate(pairs):
-                whole = j == m  # the whole (partial) shape as a fixed context patch
-                wi, wj = W[sample, i], (np.ones(s) if whole else W[sample, j])
-                D = binary_descriptor(pairs_onehot, wi, wj)
-                N = self._nearest(self.binary[i, j], D, exclude.get(("b", i, j)))
-                diff = D - N
-                bterms[p] = (diff ** 2).sum(axis=1) / 2
-                g = (2 * ab[p][:, None] * diff).ravel()
-                si, sj = max(wi.sum(), 1e-12), max(wj.sum(), 1e-12)
-                G = (pairs_onehot @ g).reshape(s, s)  # d(distance)/d(pair weight)
-                grad[sample, i] += G @ (wj / sj) / si
-                if not whole:
-                    grad[sample, j] += G.T @ (wi / si) / sj
-            if step == STEPS:
-                break
-            scale = np.abs(grad).max(axis=0, keepdims=True) + 1e-12
-            W = W * np.exp(-STEP_SIZE * grad / scale)  # at most a factor e^STEP_SIZE per step
-            W /= W.sum(axis=0, keepdims=True)
-        d = float((au * uterms).sum() + (ab * bterms).sum())
-        return Evaluation(float(np.clip(1 - d, 0, 1)), W, uterms, bterms)
+        from .bank import ModelBank
+
+        key = (id(self.alpha), id(self.ratio), id(self.unary), id(self.binary))
+        cached = self.__dict__.get("_bank")
+        if cached is None or cached[0] != key:  # stacked training descriptors, built once
+            cached = self.__dict__["_bank"] = (key, ModelBank([self]))
+        bank = cached[1]
+        prepared = prepared if prepared is not None else prepare(features, points)
+        return bank.evaluate(prepared, exclude)[0]
 
     def term_weights(self):
         """Ω split into unary ``(m, F)`` and binary ``(pairs, len(BINARY))`` weights."""
@@ -227,20 +228,45 @@ class CategoryModel:
         p2 = np.searchsorted(self.outside, score, side="right") / max(n2, 1)
         return float((n1 * p1 + n2 * p2) / (n1 + n2))
 
-    def space_free(self, W, points, tolerance=0.03):
-        """Per proto-patch, whether its functional space is free of the shape's points."""
+    def space_occupancy(self, W, points, obstacles=None):
+        """Per proto-patch, the share of points inside its functional space.
+
+        Parameters
+        ----------
+        W : (k, m) float
+            Patch weights on ``points`` (from :meth:`evaluate`).
+        points : (k, 3) float
+            The points the patches were located on; their box diagonal sizes
+            the space.
+        obstacles : (q, 3) float, optional
+            Points that may block the space (default ``points``), e.g. all
+            points of a hybrid whose partial shape located the patches. The
+            share is counted relative to ``len(points)``.
+
+        Returns
+        -------
+        (m,) float
+            NaN for proto-patches without a functional space.
+        """
+        obstacles = points if obstacles is None else obstacles
         diag = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12)
-        free = []
+        out = np.full(len(self.patch_types), np.nan)
         for i in range(len(self.patch_types)):
             rel = self.spaces[i]
             if np.isnan(rel).any():
-                free.append(True)
                 continue
-            centre = W[:, i] @ points
+            centre = W[:, i].astype(np.float64) @ points
             lo, hi = centre + rel[0] * diag, centre + rel[1] * diag
-            inside = ((points >= lo) & (points <= hi)).all(axis=1)
-            free.append(bool(inside.mean() <= tolerance))
-        return free
+            out[i] = ((obstacles >= lo) & (obstacles <= hi)).all(axis=1).sum() / max(len(points), 1)
+        return out
+
+    def space_free(self, W, points, obstacles=None):
+        """Per proto-patch, whether its functional space is free (occupancy within tolerance)."""
+        occupancy = self.space_occupancy(W, points, obstacles)
+        tolerance = self.space_tolerance
+        if len(tolerance) != len(occupancy):  # an untrained model
+            tolerance = np.full(len(occupancy), SPACE_TOLERANCE)
+        return [bool(np.isnan(o) or o <= t) for o, t in zip(occupancy, tolerance)]
 
 
 def save_model(model: CategoryModel, path) -> None:
@@ -251,7 +277,8 @@ def save_model(model: CategoryModel, path) -> None:
               "patch_types": np.array(model.patch_types), "ratio": model.ratio,
               "alpha": model.alpha, "spaces": model.spaces, "inside": model.inside,
               "outside": model.outside, "properties": np.array(NAMES),
-              "label_threshold": np.array(model.label_threshold)}
+              "label_threshold": np.array(model.label_threshold),
+              "space_tolerance": np.asarray(model.space_tolerance, float)}
     for i, u in enumerate(model.unary):
         arrays[f"unary_{i}"] = u
     for (i, j), b in model.binary.items():
@@ -282,7 +309,8 @@ def load_model(path) -> CategoryModel:
     if version != VERSION:
         raise FameError(f"model version {version}, expected {VERSION}: retrain the models", path)
     missing = [k for k in ("category", "patch_types", "ratio", "alpha", "spaces", "inside",
-                           "outside", "properties", "label_threshold") if k not in data]
+                           "outside", "properties", "label_threshold", "space_tolerance")
+                if k not in data]
     m = len(data.get("patch_types", [])) + 1  # the proto-patches and the whole-shape context
     missing += [f"unary_{i}" for i in range(m) if f"unary_{i}" not in data]
     if missing:
@@ -297,4 +325,4 @@ def load_model(path) -> CategoryModel:
     return CategoryModel(str(data["category"]), [str(t) for t in data["patch_types"]],
                          [data[f"unary_{i}"] for i in range(m)], binary, data["ratio"],
                          data["alpha"], data["spaces"], data["inside"], data["outside"],
-                         float(data["label_threshold"]))
+                         float(data["label_threshold"]), data["space_tolerance"])

@@ -7,8 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..vocab import LABELS
-from .model import (BINARY, BINS, PATCH_SHARE, CategoryModel, binary_descriptor, pair_onehot,
-                    pair_sample, unary_onehot)
+from .model import (BINARY, BINS, PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor,
+                    pair_onehot, pair_sample, unary_onehot)
 from .properties import NAMES, ShapeProperties
 from .scenes import dense_weights
 
@@ -108,6 +108,29 @@ def _label_threshold(model, pairs) -> float:
     return max(LABEL_THRESHOLDS, key=lambda t: (accuracy(t), -abs(t - 0.5)))
 
 
+#: The space tolerance is this factor times the 95th percentile of the
+#: occupancies of the category's own training shapes (at least SPACE_TOLERANCE).
+SPACE_MARGIN = 1.25
+
+
+def space_tolerances(model, pairs) -> np.ndarray:
+    """Per proto-patch, the functional-space occupancy the category's own shapes show.
+
+    Parameters
+    ----------
+    pairs : list of (Example, Evaluation)
+        The category's training shapes and the model's evaluation of each
+        (left out of its own nearest-neighbour search).
+    """
+    occupancy = np.array([model.space_occupancy(ev.W, e.props.points) for e, ev in pairs])
+    out = np.full(len(model.patch_types), SPACE_TOLERANCE)
+    for i in range(len(model.patch_types)):
+        values = occupancy[:, i][~np.isnan(occupancy[:, i])] if len(occupancy) else []
+        if len(values):
+            out[i] = max(SPACE_TOLERANCE, SPACE_MARGIN * float(np.percentile(values, 95)))
+    return np.round(out, 4)
+
+
 def train_category(category, examples, log=None) -> CategoryModel:
     """Learn the model of one category from all training examples.
 
@@ -153,12 +176,14 @@ def train_category(category, examples, log=None) -> CategoryModel:
     evals = evaluate_all()
     scores = np.array([v.score for v in evals])
     model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
-    model.label_threshold = _label_threshold(
-        model, [(e, v) for e, v, k in zip(examples, evals, inside) if k])
+    own = [(e, v) for e, v, k in zip(examples, evals, inside) if k]
+    model.label_threshold = _label_threshold(model, own)
+    model.space_tolerance = space_tolerances(model, own)
     if log:
         log(f"{category}: {len(ins)} shapes, proto-patches {types}, "
             f"inside median {np.median(model.inside):.3f}, outside median "
-            f"{np.median(model.outside):.3f}, label threshold {model.label_threshold}")
+            f"{np.median(model.outside):.3f}, label threshold {model.label_threshold}, "
+            f"space tolerance {model.space_tolerance.tolist()}")
     return model
 
 
@@ -203,6 +228,7 @@ def model_summary(model) -> dict:
         "training_patches": [int(len(u)) for u in model.unary],
         "alpha": dict(zip(names, np.round(model.alpha, 5).tolist())),
         "label_threshold": model.label_threshold,
+        "space_tolerance": dict(zip(model.patch_types, np.round(model.space_tolerance, 4).tolist())),
         "inside_scores": np.round(model.inside, 5).tolist(),
         "outside_scores": np.round(model.outside, 5).tolist(),
     }

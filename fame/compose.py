@@ -1,0 +1,120 @@
+"""Composing a two-parent hybrid from parts of two shapes.
+
+Until the crossover operator exists, the hybrids of the partial-matching
+experiment are put together here: the chosen parts of shape ``a`` stay where
+they are, the chosen parts of ``b`` are placed beside ``a`` or on top of it and
+slid until they touch, and the hybrid records in its ``lineage`` which parts
+came from which parent (what the simplified search reads).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import FameError
+from .shape import Part, Shape
+
+#: Cell size (share of the larger box diagonal) of the slide-to-contact test.
+CELL = 0.01
+
+
+def _kept(shape, parts):
+    """Vertices and faces (reindexed) and face parts of a subset of parts."""
+    sub = shape.subset(parts)
+    return sub.vertices, sub.faces, sub.face_part
+
+
+def _surface(vertices, faces, count=20000, seed=0):
+    """Area-weighted surface samples of a triangle mesh, plus its vertices."""
+    tri = vertices[faces]
+    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(faces), count, p=area / area.sum()) if area.sum() > 0 else []
+    u, v = rng.random((2, len(pick)))
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    t = tri[pick]
+    pts = t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
+    return np.concatenate([vertices, pts])
+
+
+def slide_to_contact(a_points, b_points, cell, axis=0) -> float:
+    """The shift along ``axis`` that brings ``b`` against ``a`` from the positive side.
+
+    Points are binned into cells across the other two axes; in every cell both
+    occupy, the gap is ``min(b) - max(a)`` along ``axis``; ``b`` moves by minus
+    the smallest gap, so the two touch (within one cell) where they come
+    closest. If they share no cell, ``b`` is put against ``a``'s bounding box.
+    """
+    across = [k for k in range(3) if k != axis]
+
+    def extreme(points, pick):
+        keys = np.floor(points[:, across] / cell).astype(np.int64)
+        order = np.lexsort(keys.T[::-1])
+        keys, values = keys[order], points[order, axis]
+        starts = np.r_[0, np.flatnonzero((np.diff(keys, axis=0) != 0).any(axis=1)) + 1]
+        return {tuple(k): v for k, v in zip(keys[starts], pick.reduceat(values, starts))}
+
+    a_max, b_min = extreme(a_points, np.maximum), extreme(b_points, np.minimum)
+    gaps = [b_min[k] - a_max[k] for k in b_min.keys() & a_max.keys()]
+    if not gaps:
+        return float(a_points[:, axis].max() - b_points[:, axis].min())
+    return -float(min(gaps))
+
+
+#: Where the second shape's parts go: beside the first (+X), on top of it, or
+#: in place of the first shape's parts that the hybrid leaves out.
+PLACEMENTS = ("beside", "on_top", "exchange")
+
+
+def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=None) -> Shape:
+    """A hybrid of ``parts_a`` of shape ``a`` and ``parts_b`` of shape ``b``.
+
+    ``place="beside"``: ``b``'s parts stand on the floor, centred on ``a`` in
+    Y, slid along -X until they touch ``a``. ``place="on_top"``: they are
+    centred over ``a`` and lowered until they rest on it. Part ids of ``b`` are
+    shifted past those of ``a``; symmetry groups are prefixed by the parent's
+    id; the lineage records the parents, their categories and which hybrid
+    parts each gave. ``place="exchange"``: they take the place of ``replaced``,
+    parts of ``a`` not in ``parts_a`` (the crossover's initial alignment: box
+    centres matched, uniform scale so that the longest box sides agree).
+
+    Raises
+    ------
+    FameError
+        If a part list is empty or names unknown parts, or the placement is unknown.
+    """
+    if place not in PLACEMENTS:
+        raise FameError(f"unknown placement {place!r}; choose from {', '.join(PLACEMENTS)}")
+    va, fa, pa = _kept(a, parts_a)
+    vb, fb, pb = _kept(b, parts_b)
+    centre_a = (va.min(axis=0) + va.max(axis=0)) / 2
+    vb = vb - (vb.min(axis=0) + vb.max(axis=0)) / 2  # b centred on the origin ...
+    if place == "exchange":
+        if not replaced or set(replaced) & set(parts_a) or set(replaced) - set(a.part_ids):
+            raise FameError(f"exchange needs replaced parts of {a.id} outside {sorted(parts_a)}, "
+                            f"got {replaced}", a.id)
+        vr = _kept(a, replaced)[0]
+        scale = np.ptp(vr, axis=0).max() / max(np.ptp(vb, axis=0).max(), 1e-12)
+        vb = vb * scale + (vr.min(axis=0) + vr.max(axis=0)) / 2
+    else:
+        axis = 0 if place == "beside" else 2
+        if place == "beside":  # ... then on the floor, centred on a in y, past a in x
+            vb += np.array([va[:, 0].max() - vb[:, 0].min(), centre_a[1],
+                            va[:, 2].min() - vb[:, 2].min()])
+        else:  # ... then centred over a, above it
+            vb += np.array([centre_a[0], centre_a[1], va[:, 2].max() - vb[:, 2].min()])
+        diag = max(np.linalg.norm(np.ptp(va, axis=0)), np.linalg.norm(np.ptp(vb, axis=0)))
+        vb[:, axis] += slide_to_contact(_surface(va, fa), _surface(vb, fb), CELL * diag, axis)
+    offset = max(a.part_ids) + 1
+    parts = [Part(p.id, p.name, p.label, p.symmetry and f"{a.id}_{p.symmetry}")
+             for p in a.parts if p.id in set(parts_a)]
+    parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"{b.id}_{p.symmetry}")
+              for p in b.parts if p.id in set(parts_b)]
+    lineage = {"parents": [a.id, b.id], "operation": f"compose-{place.replace('_', '-')}",
+               "replaced": sorted(replaced) if place == "exchange" else [],
+               "parent_categories": {a.id: list(a.categories), b.id: list(b.categories)},
+               "parent_parts": {a.id: sorted(parts_a), b.id: sorted(p + offset for p in parts_b)}}
+    return Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,
+                 np.concatenate([va, vb]), np.concatenate([fa, fb + len(va)]),
+                 np.concatenate([pa, pb + offset]), lineage, {})

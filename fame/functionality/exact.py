@@ -1,0 +1,173 @@
+"""Exact partial matching: best-first search on an admissible bound of the score.
+
+The combinatorial search (Algorithm 2) scores every connected, stable subset.
+Most of them cannot win: a cheap *upper bound* of a subset's score tells so
+without running the model. The bound relaxes the model's distance
+``d = sum_k alpha_k ||D_k(W) - N_k||^2 / 2`` term by term, each term minimised
+on its own over every weight field the subset's points allow:
+
+* the whole-shape context term has no weights: it is computed exactly;
+* a proto-patch's histogram of a property can be any distribution over the
+  bins that the subset's points occupy; the closest such distribution to a
+  training histogram ``u`` is at squared distance
+  ``sum_{b not occupied} u_b^2 + (sum_{b not occupied} u_b)^2 / |occupied|``;
+* a proto-patch's binary histogram with the context patch is a convex
+  combination of the per-point rows ``r_a = mean_b onehot(a, b)``; it lies in
+  the box ``[min_a r_a, max_a r_a]`` and sums to one, and the closest point of
+  that set is found by bisection on a shift ``lambda`` of ``u``;
+* a binary histogram of two proto-patches is any distribution over the
+  occupied pair bins (the first rule again).
+
+Every term's minimum over its relaxed set is below its value at the model's
+weight field, and the nearest training descriptor is taken per term as the
+model does, so ``1 - sum(minima)`` bounds the raw score from above, and the
+monotone normalisation keeps the order. Subsets are evaluated in decreasing
+order of their bounds, all searched categories at once; a category is settled
+when its best score reaches the bound of every subset not yet evaluated. The
+result equals the combinatorial search's for the searched categories.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+
+import numpy as np
+
+from ..errors import FameError
+from .model import BINARY, BINS, pair_onehot, pair_sample, unary_onehot
+from .properties import NAMES
+
+#: Added to every bound to cover the float32 rounding of the evaluation.
+BOUND_SLACK = 1e-5
+#: Bisection steps of the box-and-simplex projection.
+BISECTIONS = 40
+
+
+def face_distance(u, occupied):
+    """Squared distance from histograms ``u`` to distributions on the occupied bins.
+
+    Parameters
+    ----------
+    u : (t, p, BINS) float
+        Training histograms (``p`` properties).
+    occupied : (p, BINS) bool
+
+    Returns
+    -------
+    (t, p) float
+    """
+    outside = np.where(occupied[None], 0.0, u)
+    mass = outside.sum(axis=2)
+    return (outside ** 2).sum(axis=2) + mass ** 2 / np.maximum(occupied.sum(axis=1), 1)[None]
+
+
+def box_distance(u, lo, hi):
+    """Squared distance from ``u`` to ``{h : lo <= h <= hi, sum(h) = 1}`` per property.
+
+    Parameters
+    ----------
+    u : (t, p, BINS) float
+    lo, hi : (p, BINS) float
+        With ``sum(lo) <= 1 <= sum(hi)`` per property.
+    """
+    below = np.full(u.shape[:2] + (1,), -1.0)
+    above = np.full(u.shape[:2] + (1,), 1.0)
+    for _ in range(BISECTIONS):
+        shift = (below + above) / 2
+        total = np.clip(u + shift, lo[None], hi[None]).sum(axis=2, keepdims=True)
+        below = np.where(total < 1, shift, below)
+        above = np.where(total >= 1, shift, above)
+    h = np.clip(u + (below + above) / 2, lo[None], hi[None])
+    return ((h - u) ** 2).sum(axis=2)
+
+
+class BoundInputs:
+    """What the bound needs of a (partial) shape: occupied bins and context rows."""
+
+    def __init__(self, features, points):
+        nf, nb = len(NAMES), len(BINARY)
+        onehot = unary_onehot(features).reshape(len(features), nf, BINS)
+        self.occupied = onehot.any(axis=0)
+        self.whole = onehot.mean(axis=0)
+        sample = pair_sample(len(points))
+        pairs = pair_onehot(points, sample).reshape(len(sample), len(sample), nb, BINS)
+        self.pair_occupied = pairs.any(axis=(0, 1))
+        rows = pairs.mean(axis=1)  # per sampled point: its pairs with the whole shape
+        self.context_lo, self.context_hi = rows.min(axis=0), rows.max(axis=0)
+
+
+def score_bound(model, inputs: BoundInputs) -> float:
+    """An upper bound of ``model``'s raw score of the (partial) shape of ``inputs``."""
+    m = len(model.patch_types)
+    au, ab = model.term_weights()
+    d = 0.0
+    for i in range(m):
+        d += (au[i] * face_distance(model.unary[i], inputs.occupied).min(axis=0)).sum() / 2
+    whole = ((model.unary[m] - inputs.whole[None]) ** 2).sum(axis=2).min(axis=0)
+    d += (au[m] * whole).sum() / 2
+    for p, (i, j) in enumerate(model.binary):
+        u = model.binary[i, j]
+        if j == m:
+            dist = box_distance(u, inputs.context_lo, inputs.context_hi)
+        else:
+            dist = face_distance(u, inputs.pair_occupied)
+        d += (ab[p] * dist.min(axis=0)).sum() / 2
+    return float(min(1.0, 1.0 - d + BOUND_SLACK))
+
+
+def candidates(ps, max_units):
+    """Part bitmasks of every connected, stable proper subset of units."""
+    n = len(ps.units)
+    if n > max_units:
+        raise FameError(f"exact search refuses {n} units (at most {max_units}: it bounds "
+                        f"all 2^{n} subsets); use reverse-beam", ps.shape.id)
+    out = []
+    for units in range(1, (1 << n) - 1):
+        mask = ps.of_units(units)
+        if all(ps.valid(mask)):
+            out.append(mask)
+    return out
+
+
+def exact(ps, categories=None):
+    """The combinatorial optimum of every searched category, evaluating few subsets.
+
+    Parameters
+    ----------
+    ps : fame.functionality.matching.PartialShapes
+    categories : list of str, optional
+        As for the beam searches (default: the parents' categories).
+
+    Returns
+    -------
+    fame.functionality.matching.Match
+        ``params`` holds ``bounded`` (subsets bounded) and ``pruned``.
+    """
+    from .matching import EXACT_MAX_UNITS
+
+    scores, best, mark = ps.start()
+    searched = ps.to_search(categories)
+    pool = candidates(ps, EXACT_MAX_UNITS) if searched else []
+    heap, counter = [], itertools.count()
+    for mask in pool:
+        inputs = BoundInputs(*ps.features(mask))
+        for c in searched:
+            bound = ps.models[c].normalise(score_bound(ps.models[c], inputs))
+            if bound > scores[c]:
+                heapq.heappush(heap, (-bound, next(counter), c, mask))
+    visited = set()
+    while heap:
+        neg_bound, _, c, mask = heapq.heappop(heap)
+        if -neg_bound <= scores[c]:
+            continue  # this subset cannot beat the category's best
+        if mask not in visited:
+            visited.add(mask)
+            ps.raws(mask, searched)
+        for f in searched:
+            s = ps.score(mask, f)
+            if s > scores[f]:
+                scores[f], best[f] = s, mask
+    match = ps.finish("exact", {"bounded": len(pool), "pruned": len(pool) - len(visited)},
+                      scores, best, searched, visited, mark)
+    return match

@@ -1,0 +1,314 @@
+"""The partial-matching experiment of the seed's chapter 5, on our own hybrids.
+
+Five two-parent hybrids are composed from the default parents
+(``data/hybrids.yaml``, :func:`fame.compose.join`), and every search is run on
+each, several times: the combinatorial search, reverse beam with ``w = 1, 2,
+3``, forward beam with ``n_parts = 1, 2, 3`` (``w = 2``), the simplified search
+and the exact search. The result (:func:`run`) is the JSON behind the analogues
+of the seed's tables 5.1 to 5.9 (:func:`tables_markdown`) and a summary of the
+issue's targets; :func:`render_sheets` draws the best partial shapes.
+"""
+
+from __future__ import annotations
+
+import statistics
+from pathlib import Path
+
+from ..errors import FameError
+from .matching import THETA, match_shape, scores_artefact
+
+#: The runs of the experiment: name -> (method, width, start parts).
+RUNS = {
+    "combinatorial": ("combinatorial", 2, 3),
+    "reverse-beam-w1": ("reverse-beam", 1, 3),
+    "reverse-beam-w2": ("reverse-beam", 2, 3),
+    "reverse-beam-w3": ("reverse-beam", 3, 3),
+    "forward-beam-n1": ("forward-beam", 2, 1),
+    "forward-beam-n2": ("forward-beam", 2, 2),
+    "forward-beam-n3": ("forward-beam", 2, 3),
+    "simplified": ("simplified", 2, 3),
+    "exact": ("exact", 2, 3),
+}
+
+#: The seed's tables and the runs each shows.
+TABLES = [
+    ("5.1", "Full matching vs combinatorial partial matching", ["combinatorial"]),
+    ("5.2", "Reverse beam search, w = 1", ["reverse-beam-w1"]),
+    ("5.3", "Reverse beam search, w = 2", ["reverse-beam-w2"]),
+    ("5.4", "Reverse beam search, w = 3", ["reverse-beam-w3"]),
+    ("5.5", "Forward beam search, n_parts = 1 (w = 2)", ["forward-beam-n1"]),
+    ("5.6", "Forward beam search, n_parts = 2 (w = 2)", ["forward-beam-n2"]),
+    ("5.7", "Forward beam search, n_parts = 3 (w = 2)", ["forward-beam-n3"]),
+    ("5.8", "Simplified search", ["simplified"]),
+]
+
+
+def load_recipes(path) -> list:
+    """The hybrid recipes of a YAML file (see ``data/hybrids.yaml``).
+
+    Raises
+    ------
+    FameError
+        If the file is missing or a recipe lacks a field.
+    """
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise FameError("hybrid recipes not found", path)
+    data = yaml.safe_load(path.read_text()) or {}
+    recipes = data.get("hybrids")
+    if not isinstance(recipes, list) or not recipes:
+        raise FameError("expected a non-empty list under 'hybrids'", path, "hybrids")
+    for k, r in enumerate(recipes):
+        for key in ("id", "a", "parts_a", "b", "parts_b", "place"):
+            if key not in r:
+                raise FameError(f"recipe {k} lacks {key!r}", path, f"hybrids/{k}/{key}")
+    return recipes
+
+
+def make_hybrids(recipes, parents_dir) -> list:
+    """Compose the hybrids of ``recipes`` from the shapes ``parents_dir/ID.json``."""
+    from ..compose import join
+    from ..shape import load_shape
+
+    parents, out = {}, []
+    for r in recipes:
+        for key in (r["a"], r["b"]):
+            if key not in parents:
+                parents[key] = load_shape(Path(parents_dir) / f"{key}.json")
+        shape = join(parents[r["a"]], r["parts_a"], parents[r["b"]], r["parts_b"], r["id"],
+                     r["place"], r.get("replaced"))
+        shape.meta["recipe"] = dict(r)
+        out.append(shape)
+    return out
+
+
+def analyse(shape, params):
+    """Analysis points and relation graph of a hybrid (default preprocessing)."""
+    from ..contacts import relation_graph
+    from ..preprocess import contacts, sample
+    from .properties import ShapeProperties
+
+    return ShapeProperties.from_cloud(sample(shape, params)), relation_graph(contacts(shape, params))
+
+
+def run_shape(shape, models, params, repeats: int = 3, runs=None, artefacts=None) -> dict:
+    """Every run of :data:`RUNS` on one hybrid; seconds are medians of ``repeats`` runs.
+
+    Parameters
+    ----------
+    artefacts : dict, optional
+        Filled with the score artefact (``schemas/scores.schema.json``) of every run.
+    """
+    props, graph = analyse(shape, params)
+    wanted = {c for cats in shape.lineage["parent_categories"].values() for c in cats}
+    entry = {"id": shape.id, "parts": len(shape.parts), "parents": list(shape.lineage["parents"]),
+             "parent_categories": [c for c in models if c in wanted],
+             "recipe": shape.meta.get("recipe"), "methods": {}}
+    for name in runs or RUNS:
+        method, width, start = RUNS[name]
+        times = []
+        for _ in range(max(1, repeats)):
+            result, ps = match_shape(shape, props, graph, models, method, width, start)
+            times.append(result.seconds)
+        result.seconds = statistics.median(times)
+        entry["methods"][name] = {**result.to_json(), "params": result.params,
+                                  "searched": result.searched}
+        if artefacts is not None:
+            artefacts[name] = scores_artefact(ps, result)
+    entry["units"] = len(ps.units)
+    entry["connected"], entry["stable"] = ps.valid(ps.full)
+    entry["full"] = {c: round(w["score"], 5) for c, w in ps.whole.items()}
+    return entry
+
+
+def summary(shapes) -> dict:
+    """The issue's targets, measured on the experiment's shapes."""
+    def meth(s, name):
+        return s["methods"][name]
+
+    def median(name, key="seconds"):
+        return round(statistics.median(meth(s, name)[key] for s in shapes), 4)
+
+    out = {"shapes": len(shapes), "median_units": statistics.median(s["units"] for s in shapes)}
+    out["seconds"] = {name: median(name) for name in RUNS}
+    out["reverse_w2_within_0.02_of_combinatorial_s_p"] = sum(
+        meth(s, "reverse-beam-w2")["s_p"] >= meth(s, "combinatorial")["s_p"] - 0.02 for s in shapes)
+    out["reverse_w2_s_m_at_least_2"] = sum(meth(s, "reverse-beam-w2")["s_m"] >= 2 for s in shapes)
+    both, lower = 0, 0
+    for s in shapes:
+        best = meth(s, "combinatorial")["best"]
+        cats = s["parent_categories"]
+        both += all(best[c]["score"] >= THETA for c in cats)
+        lower += all(s["full"][c] < best[c]["score"] for c in cats)
+    out["combinatorial_parent_categories_at_least_theta"] = both
+    out["full_lower_than_partial"] = lower
+    out["s_m_mean"] = {name: round(statistics.mean(meth(s, name)["s_m"] for s in shapes), 3)
+                       for name in RUNS}
+    out["evaluations_mean"] = {name: round(statistics.mean(meth(s, name)["evaluations"]
+                                                           for s in shapes), 1) for name in RUNS}
+    out["reverse_w2_over_combinatorial_evaluations"] = [
+        round(meth(s, "reverse-beam-w2")["evaluations"] / meth(s, "combinatorial")["evaluations"], 3)
+        for s in shapes]
+    if all("exact" in s["methods"] for s in shapes):
+        out["exact_equals_combinatorial"] = sum(
+            all(abs(meth(s, "exact")["best"][c]["score"] - meth(s, "combinatorial")["best"][c]["score"])
+                < 1e-9 for c in meth(s, "exact")["searched"]) for s in shapes)
+        out["exact_over_reverse_w2_evaluations"] = [
+            round(meth(s, "exact")["evaluations"] / meth(s, "reverse-beam-w2")["evaluations"], 3)
+            for s in shapes]
+    return out
+
+
+def run(hybrids, models, params, repeats: int = 3, log=None, artefacts=None) -> dict:
+    """The whole experiment: per shape every run, and the summary.
+
+    Parameters
+    ----------
+    artefacts : dict, optional
+        Filled with ``{shape id: {run: score artefact}}``.
+    """
+    shapes = []
+    for shape in hybrids:
+        per_run = {} if artefacts is not None else None
+        shapes.append(run_shape(shape, models, params, repeats, artefacts=per_run))
+        if artefacts is not None:
+            artefacts[shape.id] = per_run
+        if log:
+            m = shapes[-1]["methods"]
+            log(f"{shape.id}: " + ", ".join(f"{k} s_p {v['s_p']:.3f} s_m {v['s_m']} "
+                                            f"{v['seconds']:.2f}s" for k, v in m.items()))
+    return {"format": "fame-matching-experiment/1", "theta": THETA, "repeats": repeats,
+            "shapes": shapes, "summary": summary(shapes)}
+
+
+def write(hybrids, models, params, repeats, output, log=None) -> dict:
+    """Run the experiment and write its artefacts.
+
+    Parameters
+    ----------
+    output : object
+        With paths ``report`` (the JSON), ``tables`` (the Markdown) and folders
+        ``hybrids`` (the hybrids, ``ID.json`` + ``ID.ply``) and ``scores``
+        (``ID/RUN.json`` score artefacts).
+    """
+    from ..atomic import atomic_path, write_json
+    from ..schemas import validate
+    from ..shape import save_shape
+
+    hybrids_dir, scores_dir = Path(output.hybrids), Path(output.scores)
+    for shape in hybrids:
+        save_shape(shape, hybrids_dir / f"{shape.id}.json")
+    artefacts = {}
+    result = run(hybrids, models, params, repeats, log, artefacts)
+    for shape_id, per_run in artefacts.items():
+        for name, data in per_run.items():
+            validate(data, "scores")
+            write_json(scores_dir / shape_id / f"{name}.json", data)
+    write_json(output.report, result)
+    with atomic_path(output.tables) as tmp:
+        Path(tmp).write_text(tables_markdown(result, "sheets"))
+    return result
+
+
+def sheets_from_files(report, hybrids_dir, out_dir) -> list:
+    """:func:`render_sheets` from the experiment's JSON and hybrids folder."""
+    from ..schemas import read_json
+    from ..shape import load_shape
+
+    result = read_json(report)
+    hybrids = [load_shape(Path(hybrids_dir) / f"{s['id']}.json") for s in result["shapes"]]
+    return render_sheets(hybrids, result, out_dir)
+
+
+# ---------------------------------------------------------------- tables
+def _cell(entry, category):
+    best = entry["best"][category]
+    return f"{best['score']:.2f} ({len(best['parts'])})"
+
+
+def tables_markdown(result, sheets_dir=None) -> str:
+    """The tables 5.1 to 5.9 as Markdown.
+
+    Each cell gives a category's best normalised score and, in brackets, the
+    number of parts of the partial shape that gives it; ``sheets_dir``
+    (relative to the Markdown file) links every shape's sheet of best partial
+    shapes.
+    """
+    shapes = result["shapes"]
+    lines = ["# Partial matching on the default hybrids", "",
+             f"theta = {result['theta']}; times are medians of {result['repeats']} runs on this "
+             "machine, whole-shape scoring included. A cell: best normalised score (parts of the "
+             "partial shape that gives it).", ""]
+    lines += ["| shape | parents | parts | units | connected | stable |", "|---|---|---|---|---|---|"]
+    for s in shapes:
+        link = f"[{s['id']}]({sheets_dir}/{s['id']}.png)" if sheets_dir else s["id"]
+        lines.append(f"| {link} | {', '.join(s['parents'])} | {s['parts']} | {s['units']} | "
+                     f"{s['connected']} | {s['stable']} |")
+    lines.append("")
+    for number, title, runs in TABLES:
+        lines += [f"## Table {number}: {title}", ""]
+        head = "| shape | " + ("full | " if number == "5.1" else "")
+        head += "category scores | s_p | s_m | evaluations | seconds |"
+        lines += [head, "|" + "---|" * (head.count("|") - 1)]
+        for s in shapes:
+            e = s["methods"][runs[0]]
+            cats = s["parent_categories"]
+            row = f"| {s['id']} | "
+            if number == "5.1":
+                row += ", ".join(f"{c} {s['full'][c]:.2f}" for c in cats) + " | "
+            row += ", ".join(f"{c} {_cell(e, c)}" for c in cats)
+            row += f" | {e['s_p']:.3f} | {e['s_m']} | {e['evaluations']} | {e['seconds']:.3f} |"
+            lines.append(row)
+        lines.append("")
+    lines += ["## Table 5.9: s_p, s_m and time per method (means over shapes; time median)", "",
+              "| method | mean s_p | mean s_m | mean evaluations | median seconds |",
+              "|---|---|---|---|---|"]
+    summ = result["summary"]
+    for name in RUNS:
+        if not all(name in s["methods"] for s in shapes):
+            continue
+        sp = statistics.mean(s["methods"][name]["s_p"] for s in shapes)
+        lines.append(f"| {name} | {sp:.3f} | {summ['s_m_mean'][name]:.2f} | "
+                     f"{summ['evaluations_mean'][name]} | {summ['seconds'][name]:.3f} |")
+    lines.append("")
+    return "\n".join(lines)
+
+
+def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
+    """Contact sheets: all hybrids, and per hybrid each run's best partial shapes.
+
+    ``hybrids.png`` shows the hybrids. In ``ID.png`` the columns are the
+    parents' categories; the first row shows the parts each parent gave, then
+    one row per run its best partial shape per category, captioned with the
+    score. Returns the PNG paths.
+    """
+    from ..render import render_sheet
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    by_id = {s["id"]: s for s in result["shapes"]}
+    overview = out_dir / "hybrids.png"
+    render_sheet(hybrids, overview, title="Hybrids of the partial-matching experiment",
+                 captions=[", ".join(by_id[h.id]["parents"]) for h in hybrids])
+    written = [overview]
+    for shape in hybrids:
+        entry = by_id[shape.id]
+        cats = entry["parent_categories"]
+        tiles, captions = [], []
+        given = shape.lineage["parent_parts"]
+        if len(given) == len(cats):
+            for parent, parts in given.items():
+                tiles.append(shape.subset(parts, f"from {parent}"))
+                captions.append(f"{len(parts)} parts")
+        for name, e in entry["methods"].items():
+            for c in cats:
+                best = e["best"][c]
+                tiles.append(shape.subset(best["parts"], name))
+                captions.append(f"{c} {best['score']:.2f}")
+        png = out_dir / f"{shape.id}.png"
+        render_sheet(tiles, png, columns=len(cats), tile=tile,
+                     title=f"{shape.id}: best partial shape per search", captions=captions)
+        written.append(png)
+    return written

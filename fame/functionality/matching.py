@@ -1,0 +1,462 @@
+"""Functionality partial matching (seed 4.3) and the shape scores s_p, s_m (4.4).
+
+Partial matching looks for the subset of a shape's parts (a *partial shape*)
+that scores highest for each category. Every search here returns a
+:class:`Match`: per category the best normalised score and the parts that
+give it, the number of distinct partial shapes it evaluated, and its time.
+
+Common rules (Algorithms 2-4 of the seed):
+
+* The scores start from the whole shape's normalised scores.
+* Parts move in **units**: a symmetry group of parts (four legs, two side
+  panels) is one unit; a part without a symmetry group is a unit of its own.
+  Removing one of four legs never makes a better partial shape of anything, and
+  units keep the searches at the size the seed's shapes have (about 8).
+* Disconnected partial shapes (relation graph, :mod:`fame.validity`) are never
+  scored. The combinatorial, simplified and exact searches skip unstable ones;
+  the beam searches keep them with 0.1 taken from their raw score.
+* The beam searches (and the exact search) look only at the *searched*
+  categories: the shape's parents' categories (``lineage.parent_categories``,
+  else the shape's ``categories``, else every category), minus those whose
+  whole-shape score already reaches ``THETA``; a beam search stops a category
+  as soon as a partial shape reaches ``THETA``. Other categories keep their
+  whole-shape score.
+* A category whose functional space the whole shape blocks scores 0.
+* ``s_p`` is the maximum of the category scores and ``s_m`` the number of
+  categories at or above ``THETA``.
+
+Scores of partial shapes are memoised in the *visited* table keyed by the
+subset's bitmask, shared by all categories and searches of one
+:class:`PartialShapes`.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import dataclass, field
+
+
+from ..errors import FameError
+from ..validity import Validity
+from .bank import ModelBank
+from .model import prepare
+
+#: Score threshold of the early stop and of the multi-functionality count.
+THETA = 0.9
+#: Taken from the raw score of an unstable partial shape in the beam searches.
+UNSTABLE_PENALTY = 0.1
+#: Most units the combinatorial search accepts (2^12 subsets).
+COMBINATORIAL_MAX_UNITS = 12
+#: Most units the exact search accepts (it bounds all 2^n subsets, cheaply).
+EXACT_MAX_UNITS = 16
+#: Search methods, as named on the command line.
+METHODS = ("combinatorial", "reverse-beam", "forward-beam", "simplified", "exact")
+
+
+def shape_units(shape) -> list:
+    """The units of a shape: lists of part ids, one per symmetry group or lone part."""
+    units = {}
+    for p in shape.parts:
+        key = ("symmetry", p.symmetry) if p.symmetry is not None else ("part", p.id)
+        units.setdefault(key, []).append(p.id)
+    return list(units.values())
+
+
+def searched_categories(shape, models, categories=None) -> list:
+    """Categories a search looks at: given ones, else the parents', else the shape's, else all."""
+    if categories:
+        unknown = sorted(set(categories) - set(models))
+        if unknown:
+            raise FameError(f"no model for categories {unknown}; models: {sorted(models)}")
+        return [c for c in models if c in set(categories)]
+    lineage = shape.lineage or {}
+    parents = {c for cats in (lineage.get("parent_categories") or {}).values() for c in cats}
+    for wanted in (parents, set(shape.categories)):
+        known = [c for c in models if c in wanted]
+        if known:
+            return known
+    return list(models)
+
+
+@dataclass
+class Match:
+    """The result of one partial-matching search.
+
+    Attributes
+    ----------
+    method : str
+    params : dict
+        Beam width, start size.
+    scores : dict
+        Category -> best normalised score (0 where the functional space is blocked).
+    best : dict
+        Category -> ``{"score", "parts", "stable"}`` of the partial shape giving it.
+    searched : list of str
+        Categories the search looked for.
+    evaluations : int
+        Distinct partial shapes (the whole shape included) this search scored
+        or looked up.
+    category_evaluations : int
+        Model evaluations it ran (a partial shape times a category).
+    seconds : float
+    """
+
+    method: str
+    params: dict
+    scores: dict
+    best: dict
+    searched: list
+    evaluations: int
+    category_evaluations: int
+    seconds: float
+    space_free: dict = field(default_factory=dict)
+
+    @property
+    def s_p(self) -> float:
+        """Functional plausibility: the highest category score."""
+        return max(self.scores.values()) if self.scores else 0.0
+
+    @property
+    def s_m(self) -> int:
+        """Multi-functionality: the number of categories scoring at least ``THETA``."""
+        return sum(s >= THETA for s in self.scores.values())
+
+    def to_json(self) -> dict:
+        """The method-level summary of the experiment tables."""
+        return {"s_p": round(self.s_p, 5), "s_m": self.s_m, "seconds": round(self.seconds, 5),
+                "evaluations": self.evaluations,
+                "category_evaluations": self.category_evaluations,
+                "best": {c: {"score": round(self.scores[c], 5), "parts": b["parts"]}
+                         for c, b in self.best.items()}}
+
+
+class PartialShapes:
+    """A shape's partial shapes and their memoised scores (the *visited* table).
+
+    Parameters
+    ----------
+    shape : fame.shape.Shape
+    props : fame.functionality.properties.ShapeProperties
+        Analysis points of the whole shape; a partial shape keeps its parts' points.
+    graph : networkx.Graph
+        Relation graph over part ids.
+    models : dict
+        Category -> :class:`fame.functionality.model.CategoryModel`.
+    """
+
+    def __init__(self, shape, props, graph, models):
+        if not models:
+            raise FameError("no category models given", shape.id)
+        self.shape, self.props, self.models = shape, props, models
+        self.validity = Validity(shape, graph)
+        self.units = shape_units(shape)
+        self.unit_masks = [self.validity.mask(u) for u in self.units]
+        self.full = self.validity.full
+        self._raw, self._valid, self._features, self._space, self._banks = {}, {}, {}, {}, {}
+        self.category_evaluations = 0
+        self.whole = self._whole()
+
+    # ------------------------------------------------------------ subsets
+    def of_units(self, unit_mask: int) -> int:
+        """Part bitmask of a unit bitmask."""
+        out = 0
+        for k, m in enumerate(self.unit_masks):
+            if unit_mask >> k & 1:
+                out |= m
+        return out
+
+    def parts(self, mask: int) -> list:
+        """Part ids of a part bitmask."""
+        return self.validity.parts(mask)
+
+    def valid(self, mask: int) -> tuple:
+        """``(connected, stable)`` of a part bitmask (memoised)."""
+        if mask not in self._valid:
+            connected = self.validity.connected(mask)
+            self._valid[mask] = (connected, connected and self.validity.stable(mask))
+        return self._valid[mask]
+
+    def features(self, mask: int):
+        """Point features and positions of a partial shape.
+
+        Raises
+        ------
+        FameError
+            If its parts carry no analysis points.
+        """
+        keep, feats = self.props.features(self.parts(mask))
+        points = self.props.points[keep]
+        if len(points) == 0:
+            raise FameError(f"parts {self.parts(mask)} carry no analysis points", self.shape.id)
+        return feats, points
+
+    def prepared(self, mask: int):
+        """Features, points and model-independent descriptors (memoised for a few subsets)."""
+        if mask not in self._features:
+            if len(self._features) > 64:
+                self._features.clear()
+            feats, points = self.features(mask)
+            self._features[mask] = (feats, points, prepare(feats, points))
+        return self._features[mask]
+
+    def evaluate(self, mask: int, category: str):
+        """Run one model on a partial shape: its :class:`~.model.Evaluation` and points."""
+        feats, points, prep = self.prepared(mask)
+        self.category_evaluations += 1
+        return self.models[category].evaluate(feats, points, prepared=prep), points
+
+    def bank(self, categories) -> ModelBank:
+        """A :class:`~.bank.ModelBank` of some categories' models (memoised)."""
+        key = tuple(categories)
+        if key not in self._banks:
+            self._banks[key] = ModelBank([self.models[c] for c in key])
+        return self._banks[key]
+
+    def raws(self, mask: int, categories) -> dict:
+        """Raw scores of a partial shape for some categories (memoised, refined together)."""
+        missing = [c for c in categories if (mask, c) not in self._raw]
+        if missing:
+            _, _, prep = self.prepared(mask)
+            for c, ev in zip(missing, self.bank(missing).evaluate(prep)):
+                self._raw[mask, c] = ev.score
+            self.category_evaluations += len(missing)
+        return {c: self._raw[mask, c] for c in categories}
+
+    def raw(self, mask: int, category: str) -> float:
+        """Raw score of a partial shape for one category (memoised)."""
+        return self.raws(mask, [category])[category]
+
+    def score(self, mask: int, category: str, penalise: bool = False) -> float:
+        """Normalised score; with ``penalise``, an unstable partial shape loses
+        :data:`UNSTABLE_PENALTY` of its normalised score."""
+        score = self.models[category].normalise(self.raw(mask, category))
+        if penalise and not self.valid(mask)[1]:
+            score -= UNSTABLE_PENALTY
+        return score
+
+    def space_free(self, mask: int, category: str) -> bool:
+        """Whether the whole shape leaves free the functional spaces of a category.
+
+        The proto-patches are located on the partial shape ``mask`` (the best
+        match of the category, where they sit where they should) and their
+        spaces are tested against every point of the whole shape, so parts
+        outside the partial shape that block, say, the seat count.
+        """
+        key = (mask, category)
+        if key not in self._space:
+            ev, points = self.evaluate(mask, category)
+            model = self.models[category]
+            self._space[key] = all(model.space_free(ev.W, points, self.props.points))
+        return self._space[key]
+
+    def _whole(self) -> dict:
+        """Whole-shape raw and normalised scores per category."""
+        raws = self.raws(self.full, list(self.models))
+        return {c: {"raw": raws[c], "score": m.normalise(raws[c])} for c, m in self.models.items()}
+
+    # ------------------------------------------------------------ results
+    def entry(self, mask: int, score: float) -> dict:
+        """A ``best`` entry: score, parts and stability of a partial shape."""
+        return {"score": round(float(score), 5), "parts": self.parts(mask),
+                "stable": self.valid(mask)[1]}
+
+    def start(self):
+        """Whole-shape scores and best entries, and a search's bookkeeping start."""
+        scores = {c: w["score"] for c, w in self.whole.items()}
+        best = {c: self.full for c in self.models}
+        return scores, best, (self.category_evaluations, time.perf_counter())
+
+    def finish(self, method, params, scores, best, searched, visited, mark) -> Match:
+        """Apply the functional-space rule and package a :class:`Match`."""
+        evaluations_at, started = mark
+        space = {c: self.space_free(best[c], c) for c in self.models}
+        final = {c: (s if space[c] else 0.0) for c, s in scores.items()}
+        return Match(method, params, final,
+                     {c: self.entry(best[c], scores[c]) for c in self.models}, list(searched),
+                     len(visited | {self.full}), self.category_evaluations - evaluations_at,
+                     time.perf_counter() - started, space)
+
+    def to_search(self, categories=None) -> list:
+        """Searched categories (see :func:`searched_categories`) still below ``THETA``."""
+        wanted = searched_categories(self.shape, self.models, categories)
+        return [c for c in wanted if self.whole[c]["score"] < THETA]
+
+
+# ---------------------------------------------------------------- searches
+def combinatorial(ps: PartialShapes, categories=None) -> Match:
+    """Algorithm 2: every connected, stable subset of units, every category.
+
+    Raises
+    ------
+    FameError
+        Above :data:`COMBINATORIAL_MAX_UNITS` units.
+    """
+    n = len(ps.units)
+    if n > COMBINATORIAL_MAX_UNITS:
+        raise FameError(f"combinatorial search refuses {n} units (at most "
+                        f"{COMBINATORIAL_MAX_UNITS}: 2^{n} subsets); use reverse-beam or exact",
+                        ps.shape.id)
+    scores, best, mark = ps.start()
+    wanted = list(ps.models) if categories is None else searched_categories(
+        ps.shape, ps.models, categories)
+    visited = set()
+    for units in range(1, (1 << n) - 1):
+        mask = ps.of_units(units)
+        connected, stable = ps.valid(mask)
+        if not (connected and stable):
+            continue
+        visited.add(mask)
+        ps.raws(mask, wanted)
+        for c in wanted:
+            s = ps.score(mask, c)
+            if s > scores[c]:
+                scores[c], best[c] = s, mask
+    return ps.finish("combinatorial", {}, scores, best, wanted, visited, mark)
+
+
+def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: int = 3,
+         categories=None) -> Match:
+    """Algorithm 3: reverse (remove a unit per level) or forward (add one) beam search.
+
+    Parameters
+    ----------
+    reverse : bool
+        Start from the whole shape and remove units; else start from every
+        subset of ``start_units`` units and add units.
+    width : int
+        Beam width ``w``.
+    start_units : int
+        ``n_parts`` of the forward search.
+    """
+    n = len(ps.units)
+    if width < 1 or start_units < 1:
+        raise FameError(f"beam width and start size must be >= 1, got {width}, {start_units}")
+    scores, best, mark = ps.start()
+    searched = ps.to_search(categories)
+    if reverse:
+        start = [(1 << n) - 1]
+    else:
+        start = [sum(1 << k for k in combo)
+                 for combo in itertools.combinations(range(n), min(start_units, n))]
+    visited = set()
+    for f in searched:
+        frontier, closed = list(start), set(start)
+        while frontier and scores[f] < THETA:
+            opened = []
+            for units in frontier:
+                for k in range(n):
+                    succ = units & ~(1 << k) if reverse else units | (1 << k)
+                    if succ == units or succ == 0 or succ in closed:
+                        continue
+                    mask = ps.of_units(succ)
+                    if not ps.valid(mask)[0]:
+                        continue
+                    ps.raws(mask, searched)  # every searched category, as line 18 of Algorithm 3
+                    s = ps.score(mask, f, penalise=True)
+                    visited.add(mask)
+                    opened.append((s, ps.raw(mask, f), succ))
+                    closed.add(succ)
+                    if s > scores[f]:
+                        scores[f], best[f] = s, mask
+                    if scores[f] >= THETA:
+                        break
+                if scores[f] >= THETA:
+                    break
+            opened.sort(key=lambda t: (-t[0], -t[1]))  # stable: ties keep their order
+            frontier = [u for _, _, u in opened[:width]]
+    name = "reverse-beam" if reverse else "forward-beam"
+    params = {"width": width} if reverse else {"width": width, "start_parts": start_units}
+    return ps.finish(name, params, scores, best, searched, visited, mark)
+
+
+def parent_masks(ps: PartialShapes) -> list:
+    """Part bitmasks of the parts each parent gave (``lineage.parent_parts``)."""
+    lineage = ps.shape.lineage or {}
+    out = []
+    for parent, parts in (lineage.get("parent_parts") or {}).items():
+        unknown = sorted(set(parts) - set(ps.validity.ids))
+        if unknown:
+            raise FameError(f"lineage.parent_parts[{parent!r}] names unknown parts {unknown}",
+                            ps.shape.id, "lineage")
+        if parts:
+            out.append(ps.validity.mask(parts))
+    return out
+
+
+def simplified(ps: PartialShapes, categories=None) -> Match:
+    """Algorithm 4: the whole shape and the part set of each parent, every category.
+
+    A shape without ``lineage.parent_parts`` is scored as a whole.
+    """
+    scores, best, mark = ps.start()
+    wanted = list(ps.models) if categories is None else searched_categories(
+        ps.shape, ps.models, categories)
+    visited = set()
+    for mask in parent_masks(ps):
+        if mask == ps.full or not all(ps.valid(mask)):
+            continue
+        visited.add(mask)
+        ps.raws(mask, wanted)
+        for c in wanted:
+            s = ps.score(mask, c)
+            if s > scores[c]:
+                scores[c], best[c] = s, mask
+    return ps.finish("simplified", {}, scores, best, wanted, visited, mark)
+
+
+def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
+          categories=None) -> Match:
+    """Run one search by name (see :data:`METHODS`)."""
+    if method == "combinatorial":
+        return combinatorial(ps, categories)
+    if method == "reverse-beam":
+        return beam(ps, True, width, start_parts, categories)
+    if method == "forward-beam":
+        return beam(ps, False, width, start_parts, categories)
+    if method == "simplified":
+        return simplified(ps, categories)
+    if method == "exact":
+        from .exact import exact
+
+        return exact(ps, categories)
+    raise FameError(f"unknown matching method {method!r}; choose from {', '.join(METHODS)}")
+
+
+def match_shape(shape, props, graph, models, method: str = "reverse-beam", width: int = 2,
+                start_parts: int = 3, categories=None):
+    """Score a shape by partial matching from scratch (whole-shape scoring included).
+
+    Returns
+    -------
+    match : Match
+        With ``seconds`` and ``category_evaluations`` counting the whole job.
+    ps : PartialShapes
+        The partial shapes and their visited table.
+    """
+    started = time.perf_counter()
+    ps = PartialShapes(shape, props, graph, models)
+    result = match(ps, method, width, start_parts, categories)
+    result.seconds = time.perf_counter() - started
+    result.category_evaluations = ps.category_evaluations
+    return result, ps
+
+
+def scores_artefact(ps: PartialShapes, result: Match) -> dict:
+    """The per-shape score artefact (``schemas/scores.schema.json``)."""
+    categories = {}
+    for c in ps.models:
+        best = result.best[c]
+        categories[c] = {"score": round(result.scores[c], 5),
+                         "whole": round(ps.whole[c]["score"], 5),
+                         "raw_whole": round(ps.whole[c]["raw"], 5),
+                         "best_parts": best["parts"], "best_stable": best["stable"],
+                         "space_free": result.space_free[c]}
+    return {"format": "fame-scores/1", "id": ps.shape.id, "method": result.method,
+            "params": result.params, "theta": THETA, "parts": len(ps.shape.parts),
+            "units": [list(u) for u in ps.units], "validity": ps.validity.report(),
+            "searched": result.searched, "categories": categories,
+            "s_p": round(result.s_p, 5), "s_m": result.s_m,
+            "evaluations": result.evaluations,
+            "category_evaluations": result.category_evaluations,
+            "seconds": round(result.seconds, 5)}

@@ -1,0 +1,35 @@
+# Functionality partial matching (seed 4.3, chapter 5): the experiment on two-parent hybrids.
+
+
+rule matching_experiment:
+    input:
+        models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
+        recipes=config["matching"]["hybrids"] or [],
+        parents=expand(f"{config['parents']}/{{id}}.json", id=PARENT_IDS),
+    output:
+        report="results/matching/experiment.json",
+        tables="results/matching/tables.md",
+        hybrids=directory("results/matching/hybrids"),
+        scores=directory("results/matching/scores"),
+    params:
+        repeats=config["matching"]["repeats"],
+    log:
+        "logs/matching/experiment.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/matching_experiment.py"
+
+
+rule matching_sheets:
+    input:
+        report="results/matching/experiment.json",
+        hybrids="results/matching/hybrids",
+    output:
+        directory("results/matching/sheets"),
+    log:
+        "logs/matching/sheets.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/matching_sheets.py"

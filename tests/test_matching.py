@@ -1,0 +1,362 @@
+"""Validity checks, hybrid composition and functionality partial matching.
+
+The models are the small session models of ``conftest.trained`` (chair, table,
+cart, shelf); the hybrid is a hand-built chair standing beside a table.
+"""
+
+import json
+
+import numpy as np
+import pytest
+from shapes import simple_chair, simple_table
+
+from fame.cli import main
+from fame.compose import join
+from fame.contacts import relation_graph
+from fame.errors import FameError
+from fame.functionality import experiment
+from fame.functionality import matching as M
+from fame.functionality.bank import ModelBank
+from fame.functionality.exact import BoundInputs, box_distance, face_distance, score_bound
+from fame.functionality.model import prepare, save_model
+from fame.functionality.properties import ShapeProperties
+from fame.library.primitives import box
+from fame.preprocess import PreprocessParams, contacts
+from fame.schemas import validate
+from fame.shape import Part, Shape, save_shape
+from fame.validity import Validity, inside_hull
+
+PARAMS = PreprocessParams(contact_samples=5000)
+
+
+def analysed(shape):
+    """Properties and relation graph of a shape (default points, fast contacts)."""
+    return ShapeProperties.of_shape(shape), relation_graph(contacts(shape, PARAMS))
+
+
+def chain(n, gap=0.0, shape_id="chain", categories=("table",)):
+    """``n`` boxes in a row along X, each touching the next (or ``gap`` apart)."""
+    parts = [Part(i, "shelf_board", None) for i in range(n)]
+    meshes = [box([i * (0.1 + gap), 0, 0], [i * (0.1 + gap) + 0.1, 0.3, 0.4]) for i in range(n)]
+    return Shape.from_part_meshes(shape_id, list(categories), parts, meshes)
+
+
+@pytest.fixture(scope="module")
+def hybrid():
+    """A chair beside a table (5 units), its properties and relation graph."""
+    shape = join(simple_chair("c"), [0, 1, 2, 3, 4, 5], simple_table("t"), [0, 1, 2, 3, 4], "ct")
+    props, graph = analysed(shape)
+    return shape, props, graph
+
+
+@pytest.fixture(scope="module")
+def models(trained):
+    return trained["models"]
+
+
+def partial_shapes(hybrid, models):
+    return M.PartialShapes(*hybrid, models)
+
+
+# ---------------------------------------------------------------- validity
+def test_connectivity_of_part_subsets():
+    chair = simple_chair()
+    v = Validity(chair, relation_graph(contacts(chair, PARAMS)))
+    assert v.connected(v.full)
+    assert v.connected(v.mask([0, 2]))  # seat and one leg
+    assert not v.connected(v.mask([2, 3]))  # two legs alone
+    assert not v.connected(0)
+    assert v.parts(v.mask([5, 0])) == [0, 5]
+
+
+def test_stability_uses_box_centres_over_the_ground_hull():
+    chair = simple_chair()
+    v = Validity(chair, relation_graph(contacts(chair, PARAMS)))
+    assert v.stable(v.full)
+    assert v.stable(v.mask([0, 1, 2, 3, 4, 5]))
+    # a post with a long arm at its top: the centre of mass is beyond its foot
+    arm = Shape.from_part_meshes("arm", [], [Part(0, "post"), Part(1, "rail")],
+                                 [box([0, 0, 0], [0.1, 0.1, 1.0]), box([0.1, 0, 0.9], [1.5, 0.1, 1.0])])
+    va = Validity(arm, relation_graph(contacts(arm, PARAMS)))
+    assert va.connected(va.full) and not va.stable(va.full)
+    assert va.stable(va.mask([0]))
+    assert va.report() == {"connected": True, "stable": False}
+
+
+def test_inside_hull_degenerate_cases():
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    assert inside_hull(np.array([0.5, 0.5]), square, 1e-9)
+    assert not inside_hull(np.array([1.5, 0.5]), square, 1e-9)
+    line = np.array([[0, 0], [1, 0], [2, 0]], float)
+    assert inside_hull(np.array([1.0, 0.0]), line, 1e-9)
+    assert not inside_hull(np.array([1.0, 0.1]), line, 1e-9)
+    assert inside_hull(np.array([3.0, 4.0]), np.array([[3.0, 4.0]]), 1e-9)
+
+
+# ---------------------------------------------------------------- composing
+def test_join_beside_touches_and_records_the_lineage(hybrid):
+    shape, _, graph = hybrid
+    lin = shape.lineage
+    assert lin["parents"] == ["c", "t"] and lin["operation"] == "compose-beside"
+    assert lin["parent_parts"] == {"c": [0, 1, 2, 3, 4, 5], "t": [6, 7, 8, 9, 10]}
+    assert lin["parent_categories"] == {"c": ["chair"], "t": ["table"]}
+    assert shape.categories == ["chair", "table"]
+    import networkx as nx
+
+    assert nx.is_connected(graph)
+    chair = shape.subset(lin["parent_parts"]["c"])
+    table = shape.subset(lin["parent_parts"]["t"])
+    assert table.vertices[:, 0].min() >= chair.vertices[:, 0].max() - 0.02  # side by side
+    assert abs(table.vertices[:, 2].min() - chair.vertices[:, 2].min()) < 1e-9  # both on the floor
+    assert validate(shape.to_json(), "shape") is None
+
+
+def test_join_on_top_rests_on_the_first_shape():
+    shape = join(simple_table("t"), [0, 1, 2, 3, 4], simple_chair("c"), [0, 1, 2, 3, 4, 5], "tc",
+                 "on_top")
+    chair = shape.subset(shape.lineage["parent_parts"]["c"])
+    assert abs(chair.vertices[:, 2].min() - 0.75) < 0.02  # on the table top
+    assert relation_graph(contacts(shape, PARAMS)).number_of_edges() >= 9
+
+
+def test_join_exchange_and_bad_requests():
+    table = simple_table("t")
+    shape = join(table, [0], simple_chair("c"), [2, 3, 4, 5], "legs", "exchange", [1, 2, 3, 4])
+    assert shape.lineage["replaced"] == [1, 2, 3, 4] and len(shape.parts) == 5
+    with pytest.raises(FameError, match="unknown"):
+        join(table, [0, 9], simple_chair(), [0], "x")
+    with pytest.raises(FameError, match="placement"):
+        join(table, [0], simple_chair(), [0], "x", "under")
+    with pytest.raises(FameError, match="exchange needs"):
+        join(table, [0], simple_chair(), [0], "x", "exchange")
+
+
+# ---------------------------------------------------------------- model bank
+def test_bank_scores_like_each_model_alone(hybrid, models):
+    shape, props, _ = hybrid
+    for parts in (None, [0, 1, 2, 3, 4, 5], [6, 7, 8, 9, 10]):
+        keep, feats = props.features(parts)
+        pts = props.points[keep]
+        prep = prepare(feats, pts)
+        together = ModelBank(list(models.values())).evaluate(prep)
+        for ev, model in zip(together, models.values()):
+            alone = model.evaluate(feats, pts)
+            assert abs(ev.score - alone.score) < 1e-5
+            assert np.allclose(ev.W, alone.W, atol=1e-5)
+            assert np.allclose(ev.unary_terms, alone.unary_terms, atol=1e-6)
+
+
+def test_score_bound_is_an_upper_bound(hybrid, models):
+    shape, props, graph = hybrid
+    ps = M.PartialShapes(shape, props, graph, models)
+    for units in range(1, 1 << len(ps.units)):
+        mask = ps.of_units(units)
+        inputs = BoundInputs(*ps.features(mask))
+        for c, model in models.items():
+            assert ps.raw(mask, c) <= score_bound(model, inputs) + 1e-9
+
+
+def test_relaxed_distances_are_exact_on_simple_cases():
+    u = np.array([[[0.5, 0.5, 0.0, 0.0]]])
+    # mass 0.5 outside two occupied bins: 0.25 + 0.25 / 2
+    assert np.isclose(face_distance(u, np.array([[True, False, True, False]]))[0, 0], 0.375)
+    assert face_distance(u, np.array([[True, True, False, False]]))[0, 0] == 0
+    lo, hi = np.array([[0.0, 0.0, 0.0, 0.0]]), np.array([[0.3, 1.0, 1.0, 1.0]])
+    # the closest h is u + 1/15 clipped: (0.3, 17/30, 1/15, 1/15)
+    assert np.isclose(box_distance(u, lo, hi)[0, 0], 0.2 ** 2 + 3 / 15 ** 2, atol=1e-9)
+
+
+# ---------------------------------------------------------------- searches
+def test_units_are_symmetry_groups(hybrid):
+    assert M.shape_units(hybrid[0]) == [[0], [1], [2, 3, 4, 5], [6], [7, 8, 9, 10]]
+
+
+def test_searched_categories(hybrid, models):
+    shape = hybrid[0]
+    assert M.searched_categories(shape, models) == ["chair", "table"]
+    assert M.searched_categories(shape, models, ["cart"]) == ["cart"]
+    lone = simple_chair()
+    lone.categories = []
+    assert M.searched_categories(lone, models) == list(models)
+    with pytest.raises(FameError, match="no model for categories"):
+        M.searched_categories(shape, models, ["sofa"])
+
+
+@pytest.mark.parametrize("method", M.METHODS)
+def test_every_search_is_well_formed(hybrid, models, method):
+    ps = partial_shapes(hybrid, models)
+    m = M.match(ps, method)
+    assert set(m.scores) == set(models) and set(m.best) == set(models)
+    assert m.s_p == max(m.scores.values())
+    assert m.s_m == sum(s >= M.THETA for s in m.scores.values())
+    assert 1 <= m.evaluations <= 2 ** len(ps.units)
+    for c, best in m.best.items():
+        mask = ps.validity.mask(best["parts"])
+        assert ps.valid(mask)[0], (method, c)  # only connected partial shapes are kept
+        expected = ps.score(mask, c, penalise=method.endswith("beam"))
+        assert m.scores[c] in (0.0, pytest.approx(expected) if mask != ps.full else m.scores[c])
+        if not m.space_free[c]:
+            assert m.scores[c] == 0.0
+    artefact = M.scores_artefact(ps, m)
+    validate(artefact, "scores")
+
+
+def test_combinatorial_is_the_best_over_connected_stable_subsets(hybrid, models):
+    ps = partial_shapes(hybrid, models)
+    m = M.combinatorial(ps)
+    for c in models:
+        candidates = [ps.whole[c]["score"]]
+        for units in range(1, (1 << len(ps.units)) - 1):
+            mask = ps.of_units(units)
+            if all(ps.valid(mask)):
+                candidates.append(ps.score(mask, c))
+        assert m.scores[c] in (0.0, max(candidates))
+    # the chair's best partial shape is the chair
+    assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] > 0.9
+
+
+def test_exact_equals_combinatorial_with_fewer_evaluations(hybrid, models):
+    comb = M.combinatorial(partial_shapes(hybrid, models))
+    exact = M.match(partial_shapes(hybrid, models), "exact")
+    assert exact.searched == ["chair", "table"]
+    for c in exact.searched:
+        assert exact.scores[c] == comb.scores[c]
+    assert exact.evaluations <= comb.evaluations
+    assert exact.params["bounded"] == comb.evaluations - 1  # every connected, stable proper subset
+
+
+def test_reverse_beam_finds_the_chair_and_stops_at_theta(hybrid, models):
+    m = M.beam(partial_shapes(hybrid, models), reverse=True, width=2)
+    assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] >= M.THETA
+    narrow = M.beam(partial_shapes(hybrid, models), reverse=True, width=1)
+    assert narrow.evaluations <= m.evaluations
+
+
+def test_categories_already_at_theta_are_not_searched(models):
+    chair = simple_chair()
+    ps = M.PartialShapes(chair, *analysed(chair), models)
+    assert ps.whole["chair"]["score"] >= M.THETA
+    m = M.beam(ps)
+    assert m.searched == [] and m.evaluations == 1
+
+
+def test_simplified_scores_the_parents_part_sets(hybrid, models):
+    m = M.simplified(partial_shapes(hybrid, models))
+    assert m.evaluations == 3
+    lone = simple_chair()
+    assert M.simplified(M.PartialShapes(lone, *analysed(lone), models)).evaluations == 1
+
+
+# ---------------------------------------------------------------- bad input
+def test_one_part_shape_gives_the_whole_shape_scores(models):
+    one = chain(1)
+    ps = M.PartialShapes(one, *analysed(one), models)
+    for method in M.METHODS:
+        m = M.match(M.PartialShapes(one, ps.props, relation_graph(contacts(one, PARAMS)), models),
+                    method, categories=["table"])
+        assert m.evaluations == 1 and m.scores["table"] in (0.0, ps.whole["table"]["score"])
+
+
+def test_forty_parts_are_refused_by_the_exhaustive_searches(models):
+    many = chain(40)
+    props, graph = analysed(many)
+    ps = M.PartialShapes(many, props, graph, models)
+    with pytest.raises(FameError, match=r"combinatorial search refuses 40 units \(at most 12"):
+        M.combinatorial(ps)
+    with pytest.raises(FameError, match="exact search refuses 40 units"):
+        M.match(ps, "exact", categories=["table"])
+    m = M.beam(ps, width=1, categories=["shelf"])  # a chain: only its ends can go
+    assert m.evaluations <= 2 * 40
+
+
+def test_disconnected_shape_scores_its_components(models):
+    apart = chain(3, gap=0.2)
+    props, graph = analysed(apart)
+    assert graph.number_of_edges() == 0
+    ps = M.PartialShapes(apart, props, graph, models)
+    assert ps.validity.report()["connected"] is False
+    m = M.combinatorial(ps)
+    assert m.evaluations == 4  # the whole shape and its three boxes
+    assert all(len(b["parts"]) in (1, 3) for b in m.best.values())
+    # the beams cannot pass through disconnected subsets: the whole shape's scores stand
+    for reverse in (True, False):
+        beam = M.beam(M.PartialShapes(apart, props, graph, models), reverse, start_units=1)
+        assert beam.evaluations == 1
+
+
+def test_bad_beam_parameters(hybrid, models):
+    with pytest.raises(FameError, match="beam width"):
+        M.beam(partial_shapes(hybrid, models), width=0)
+    with pytest.raises(FameError, match="unknown matching method"):
+        M.match(partial_shapes(hybrid, models), "greedy")
+
+
+# ---------------------------------------------------------------- CLI and experiment
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory, models, hybrid):
+    root = tmp_path_factory.mktemp("matching")
+    for kind, model in models.items():
+        save_model(model, root / "models" / f"{kind}.npz")
+    save_shape(hybrid[0], root / "ct.json")
+    return root
+
+
+def run(capsys, *argv):
+    try:
+        main([str(a) for a in argv])
+        code = 0
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_cli_match_writes_a_valid_artefact(saved, capsys):
+    out_file = saved / "ct.scores.json"
+    code, out, _ = run(capsys, "match", saved / "ct.json", "--models", saved / "models",
+                       "--method", "exact", "-o", out_file, "--json")
+    assert code == 0
+    printed = json.loads(out)
+    assert printed == json.loads(out_file.read_text())
+    assert printed["method"] == "exact" and printed["searched"] == ["chair", "table"]
+    assert printed["categories"]["chair"]["best_parts"] == [0, 1, 2, 3, 4, 5]
+    code, out, _ = run(capsys, "match", saved / "ct.json", "--models", saved / "models",
+                       "--method", "forward-beam", "--start-parts", "2", "--categories", "table")
+    assert code == 0 and json.loads(out)["params"] == {"width": 2, "start_parts": 2}
+
+
+def test_cli_match_errors(saved, capsys, tmp_path):
+    code, _, err = run(capsys, "match", saved / "ct.json", "--models", saved / "models",
+                       "--categories", "sofa")
+    assert code == 1 and "no model for categories ['sofa']" in err
+    other = contacts(simple_chair(), PARAMS)
+    (tmp_path / "c.json").write_text(json.dumps(other))
+    code, _, err = run(capsys, "match", saved / "ct.json", "--models", saved / "models",
+                       "--contacts", tmp_path / "c.json")
+    assert code == 1 and "contacts are of parts" in err
+    code, _, err = run(capsys, "match", saved / "ct.json", "--models", saved / "models",
+                       "--method", "greedy")
+    assert code == 2
+
+
+def test_experiment_tables_and_summary(hybrid, models, tmp_path):
+    shape = hybrid[0]
+    shape.meta["recipe"] = {"id": shape.id}
+    result = experiment.run([shape], models, PARAMS, repeats=1)
+    entry = result["shapes"][0]
+    assert set(entry["methods"]) == set(experiment.RUNS)
+    assert entry["parent_categories"] == ["chair", "table"] and entry["units"] == 5
+    summ = result["summary"]
+    assert summ["exact_equals_combinatorial"] == 1 and summ["full_lower_than_partial"] in (0, 1)
+    text = experiment.tables_markdown(result, "sheets")
+    for number in ("5.1", "5.5", "5.8", "5.9"):
+        assert f"Table {number}" in text
+    assert "[ct](sheets/ct.png)" in text
+
+
+def test_recipes_are_checked(tmp_path):
+    (tmp_path / "r.yaml").write_text("hybrids:\n  - id: x\n    a: chair\n")
+    with pytest.raises(FameError, match="recipe 0 lacks 'parts_a'"):
+        experiment.load_recipes(tmp_path / "r.yaml")
+    with pytest.raises(FameError, match="not found"):
+        experiment.load_recipes(tmp_path / "missing.yaml")
