@@ -133,6 +133,8 @@ def summary(shapes) -> dict:
 
     out = {"shapes": len(shapes), "median_units": statistics.median(s["units"] for s in shapes)}
     out["seconds"] = {name: median(name) for name in RUNS}
+    out["seconds_max"] = {name: round(max(meth(s, name)["seconds"] for s in shapes), 4)
+                          for name in RUNS}
     out["reverse_w2_within_0.02_of_combinatorial_s_p"] = sum(
         meth(s, "reverse-beam-w2")["s_p"] >= meth(s, "combinatorial")["s_p"] - 0.02 for s in shapes)
     out["reverse_w2_s_m_at_least_2"] = sum(meth(s, "reverse-beam-w2")["s_m"] >= 2 for s in shapes)
