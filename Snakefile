@@ -5,6 +5,9 @@ from snakemake.utils import min_version, validate
 
 from fame.schemas import validate as check
 
+
+report: "report/workflow.rst"
+
 min_version("9.0")
 
 
@@ -22,6 +25,7 @@ include: "rules/library.smk"
 include: "rules/preprocess.smk"
 include: "rules/models.smk"
 include: "rules/matching.smk"
+include: "rules/gallery.smk"
 
 
 rule all:
@@ -31,3 +35,4 @@ rule all:
         shape_targets(),
         model_targets(),
         matching_targets(),
+        gallery_targets(),

@@ -35,3 +35,13 @@ models:
 matching:
   hybrids: data/hybrids.yaml
   repeats: 3
+
+# Diversity: farthest point sampling on light-field-descriptor distances.
+diversity:
+  fraction: 0.5
+  shown: 24
+
+# Galleries: which search's scores rank the hybrids, and by which score.
+gallery:
+  scores: exact
+  rank_by: s_p

@@ -83,7 +83,7 @@ def bench_preprocess(repeats: int = 5) -> dict:
 def run(what: str, repeats: int = 5) -> dict:
     """Run the benchmark ``what``."""
     return {"preprocess": bench_preprocess, "score": bench_score,
-            "matching": bench_matching}[what](repeats)
+            "matching": bench_matching, "lfd": bench_lfd}[what](repeats)
 
 
 def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
@@ -139,3 +139,137 @@ def bench_matching(repeats: int = 5, models_dir="results/models", recipes="data/
     models = load_models(models_dir)
     hybrids = experiment.make_hybrids(experiment.load_recipes(recipes), parents)
     return experiment.run(hybrids, models, PreprocessParams(), repeats)
+
+
+def dense_shape(faces: int = 20_000):
+    """A library stroller with its largest triangles split until it has ``faces`` faces."""
+    import numpy as np
+    import trimesh.remesh
+
+    from .library import generate
+    from .shape import Shape
+
+    base = generate("stroller", 0, 0)
+    v, f, fpart = base.vertices, base.faces, base.face_part
+    while len(f) < faces:
+        tri = v[f]
+        areas = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        split = np.zeros(len(f), dtype=bool)
+        split[np.argsort(-areas)[: -(-(faces - len(f)) // 3)]] = True
+        v, f = trimesh.remesh.subdivide(v, f, face_index=np.nonzero(split)[0])
+        fpart = np.concatenate([fpart[~split], np.repeat(fpart[split], 4)])  # trimesh's face order
+    return Shape(f"{base.id}_dense", list(base.categories), list(base.parts), v, f, fpart)
+
+
+def turned(shape, angle: float):
+    """A copy of ``shape`` turned by ``angle`` radians about the vertical axis."""
+    from dataclasses import replace
+
+    from .lfd import rotation_about_z
+
+    return replace(shape, id=f"{shape.id}_turned", vertices=shape.vertices @ rotation_about_z(angle).T)
+
+
+def real_rotation(descs_of) -> dict:
+    """The rotation check on the real IKEA models (``None`` values without real data).
+
+    Every model that imports is compared with a copy of itself turned 90 degrees
+    about Z: the distance ratio to the median distance between different
+    models, and whether the turned copy is nearer than every other model.
+    """
+    import math
+
+    import numpy as np
+
+    from . import lfd
+    from .datasets import ikea_models
+    from .errors import FameError
+    from .importer import import_shape
+    from .shape import load_shape
+
+    shapes = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for model in ikea_models():
+            try:
+                shapes.append(load_shape(import_shape(model, tmp)))
+            except FameError:
+                continue
+    if len(shapes) < 3:
+        return {"real_rotation_ratio": None, "real_rotation_nearest": None, "real_shapes": 0}
+    descs = [descs_of(s) for s in shapes]
+    dist = lfd.pairwise(descs).astype(float)
+    median = float(np.median(dist[np.triu_indices(len(dist), 1)]))
+    off = dist + np.diag(np.full(len(dist), np.inf))
+    turns = [lfd.distance(d, descs_of(turned(s, math.pi / 2))) for s, d in zip(shapes, descs)]
+    return {"real_rotation_ratio": round(float(np.mean(turns)) / median, 4),
+            "real_rotation_ratio_max": round(float(np.max(turns)) / median, 4),
+            "real_rotation_nearest": round(float(np.mean([t < off[k].min()
+                                                          for k, t in enumerate(turns)])), 4),
+            "real_shapes": len(shapes)}
+
+
+def bench_lfd(repeats: int = 3, per_category: int = 20, seed: int = 0,
+              rotation_shapes: int = 30, sheet_shapes: int = 24) -> dict:
+    """Speed and retrieval quality of the light field descriptor on the procedural library.
+
+    Returns
+    -------
+    dict
+        ``descriptor_s`` (median, one stroller split to 20k faces),
+        ``pairwise_200_s`` (median, descriptors precomputed), ``sheet_24_s``
+        (median, a gallery contact sheet of 24 library shapes; its captions carry
+        placeholder scores, the cost measured is the rendering),
+        ``precision_at_1`` (share of the library shapes whose nearest other
+        shape is of the same category), ``rotation_ratio`` (mean over shapes of
+        the distance to a copy turned 90 degrees about Z over the median
+        distance between different shapes), ``rotation_nearest`` (share whose
+        turned copy is nearer than every other shape), the same on the real IKEA
+        models when present (``real_rotation_ratio``, ``real_rotation_nearest``),
+        and details.
+    """
+    import math
+
+    import numpy as np
+
+    from . import lfd
+    from .gallery import ranked_artefact, render_gallery
+    from .library import generate
+    from .vocab import CATEGORIES
+
+    dense = dense_shape()
+    descriptor_s = median_seconds(lambda: lfd.descriptor(dense), repeats)
+    shapes = [generate(c, seed, i) for c in CATEGORIES for i in range(per_category)]
+    labels = np.repeat(np.arange(len(CATEGORIES)), per_category)
+    start = time.perf_counter()
+    descs = np.stack([lfd.descriptor(s) for s in shapes])
+    library_descriptor_s = (time.perf_counter() - start) / len(shapes)
+    pairwise_200_s = median_seconds(lambda: lfd.pairwise(descs[:200]), repeats)
+    dist = lfd.pairwise(descs).astype(float)
+    off = dist + np.diag(np.full(len(dist), np.inf))
+    retrieval = lfd.precision_at_1(dist, [CATEGORIES[k] for k in labels])
+    median_other = float(np.median(dist[np.triu_indices(len(dist), 1)]))
+    picks = np.linspace(0, len(shapes) - 1, rotation_shapes).round().astype(int)
+    ratios, nearer = [], []
+    for i in picks:
+        d_turn = lfd.distance(descs[i], lfd.descriptor(turned(shapes[i], math.pi / 2)))
+        ratios.append(d_turn / median_other)
+        nearer.append(d_turn < off[i].min())
+    real = real_rotation(descs_of=lfd.descriptor)
+    sheet = shapes[:: max(1, len(shapes) // sheet_shapes)][:sheet_shapes]
+    fake_scores = {s.id: {"s_p": 1.0, "s_m": 1, "method": "none"} for s in sheet}
+    ranked = ranked_artefact(sheet, fake_scores)
+    with tempfile.TemporaryDirectory() as tmp:
+        sheet_24_s = median_seconds(
+            lambda: render_gallery(sheet, ranked, f"{tmp}/gallery.png", title="gallery"), repeats)
+    return {
+        "descriptor_s": round(descriptor_s, 4), "descriptor_faces": len(dense.faces),
+        "library_descriptor_s": round(library_descriptor_s, 4),
+        "pairwise_200_s": round(pairwise_200_s, 4), "sheet_24_s": round(sheet_24_s, 4),
+        "precision_at_1": retrieval["precision_at_1"],
+        "precision_by_category": retrieval["by_label"],
+        "rotation_ratio": round(float(np.mean(ratios)), 4),
+        "rotation_ratio_max": round(float(np.max(ratios)), 4),
+        "rotation_nearest": float(np.mean(nearer)), "median_distance": round(median_other, 4),
+        **real, "light_fields": lfd.LIGHT_FIELDS, "resolution": lfd.RESOLUTION,
+        "features": lfd.feature_count(), "shapes": len(shapes), "repeats": repeats,
+    }

@@ -29,11 +29,57 @@ def cmd_render(args):
 
 
 def cmd_sheet(args):
-    from .render import sheet_from_paths
+    from .render import sheet_from_paths, shape_files
+    from .shape import load_shape
 
-    files = sheet_from_paths(args.paths, args.output, per_folder=args.per_folder,
-                             columns=args.columns, tile=args.tile, title=args.title)
-    print(f"drew {len(files)} shapes into {args.output}", file=sys.stderr)
+    if args.scores is None:
+        files = sheet_from_paths(args.paths, args.output, per_folder=args.per_folder,
+                                 columns=args.columns, tile=args.tile, title=args.title)
+        print(f"drew {len(files)} shapes into {args.output}", file=sys.stderr)
+        return
+    from .gallery import ranked_artefact, read_scores, render_gallery
+
+    shapes = [load_shape(f) for p in args.paths for f in shape_files(p, limit=args.per_folder)]
+    ranked = ranked_artefact(shapes, read_scores(args.scores, [s.id for s in shapes]),
+                             args.rank_by)
+    ids = render_gallery(shapes, ranked, args.output, args.title, args.columns, args.tile,
+                         args.limit)
+    print(f"drew {len(ids)} shapes, ranked by {args.rank_by}, into {args.output}",
+          file=sys.stderr)
+
+
+def _shape_paths(paths) -> list:
+    """Part-graph files of folders and/or files."""
+    from .render import shape_files
+
+    return [f for p in paths for f in shape_files(p)]
+
+
+def cmd_lfd(args):
+    from . import lfd
+    from .shape import load_shape
+
+    shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
+    distance = lfd.pairwise([lfd.descriptor(s) for s in shapes])
+    print(json.dumps({"ids": [s.id for s in shapes],
+                      "distance": [[round(float(x), 5) for x in row] for row in distance]},
+                     indent=None if args.json else 1))
+
+
+def cmd_diverse(args):
+    from . import lfd
+    from .atomic import write_json
+    from .diversity import diverse_artefact
+    from .shape import load_shape
+
+    shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
+    data = diverse_artefact([s.id for s in shapes],
+                            lfd.pairwise([lfd.descriptor(s) for s in shapes]), args.fraction,
+                            args.seed)
+    if args.output:
+        write_json(args.output, data)
+    print(json.dumps({k: data[k] for k in ("ids", "kept", "gaps")},
+                     indent=None if args.json else 1))
 
 
 def cmd_import(args):
@@ -188,7 +234,27 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--columns", type=int, default=None)
     s.add_argument("--tile", type=int, default=300)
     s.add_argument("--title", default=None)
+    s.add_argument("--scores", default=None,
+                   help="folder of score artefacts ID.json: draw a gallery, best first, with "
+                        "s_p, s_m and the labels of every shape")
+    s.add_argument("--rank-by", default="s_p", choices=["s_p", "s_m"],
+                   help="gallery order (with --scores)")
+    s.add_argument("--limit", type=int, default=None, help="gallery: only the first N shapes")
     s.set_defaults(func=cmd_sheet)
+
+    s = sub.add_parser("lfd", help="pairwise light-field-descriptor distances of shapes")
+    s.add_argument("shapes", nargs="+", help="ID.json files and/or folders of shapes")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_lfd)
+
+    s = sub.add_parser("diverse", help="keep the most distinct shapes of a set (farthest point "
+                                       "sampling on LFD distances)")
+    s.add_argument("shapes", nargs="+", help="ID.json files and/or folders of shapes")
+    s.add_argument("--fraction", type=float, default=0.5, help="share of the set kept")
+    s.add_argument("--seed", type=int, default=0, help="seed of the first pick")
+    s.add_argument("-o", "--output", default=None, help="also write diverse.json here")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_diverse)
 
     s = sub.add_parser("import", help="import real segmented shapes (a folder of part meshes, "
                                       "a segmented mesh, or a folder of such models)")
@@ -245,7 +311,7 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_match)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
-    s.add_argument("what", choices=["preprocess", "score", "matching"],
+    s.add_argument("what", choices=["preprocess", "score", "matching", "lfd"],
                    help="score and matching read the models of results/models (run snakemake "
                         "first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")

@@ -464,6 +464,11 @@ def _has_text(caption) -> bool:
     return caption is not None and str(caption) != ""
 
 
+def _caption_lines(caption) -> list:
+    """The extra lines of a caption (``"\\n"`` separates lines)."""
+    return str(caption).split("\n") if _has_text(caption) else []
+
+
 def _check_captions(captions, count: int) -> list:
     """Return one caption (or ``None``) per shape."""
     if captions is None:
@@ -489,8 +494,8 @@ def _sheet_layout(shapes, columns, tile, title, captions) -> dict:
     fonts = (_font(_font_size(tile)), _font(max(10, _font_size(tile) - 1)))
     title_font = _font(round(_font_size(tile) * 1.5))
     caption_h = _line_height(fonts[0]) + 4
-    if any(_has_text(c) for c in captions):
-        caption_h += _line_height(fonts[1])
+    extra = max((len(_caption_lines(c)) for c in captions), default=0)
+    caption_h += extra * _line_height(fonts[1])
     labels = labels_present(shapes)
     title_h = _line_height(title_font) + 8 if title else 0
     legend_h = _legend_height(labels, cols * tile, fonts[0]) + 4
@@ -604,7 +609,8 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     title : str, optional
         Title above the grid.
     captions : list of str, optional
-        One extra line per shape (``None`` or ``""`` for none), e.g. scores.
+        Extra lines per shape (``None`` or ``""`` for none; ``"\\n"`` starts a
+        new line), e.g. scores.
     overlays : list, optional
         Per shape, ``(points, rgb)`` dots drawn over a ghost of it (see
         :meth:`TileRenderer.render`), e.g. functional patches; the legend still
@@ -634,7 +640,7 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
                       lay["title_font"], _INK)
     for i, (shape, caption) in enumerate(zip(shapes, lay["captions"])):
         r, c = divmod(i, cols)
-        lines = [shape.id] + ([str(caption)] if _has_text(caption) else [])
+        lines = [shape.id] + _caption_lines(caption)
         _draw_caption(draw, lines, c * tile, top + (r + 1) * tile - lay["caption_h"], tile,
                       lay["fonts"])
     _draw_grid_lines(draw, lay, len(shapes))

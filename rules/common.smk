@@ -58,3 +58,14 @@ def matching_targets():
         return []
     return ["results/matching/experiment.json", "results/matching/tables.md",
             "results/matching/sheets"]
+
+
+def gallery_targets():
+    """Descriptors, retrieval check and diversity selection of the library; the ranked gallery."""
+    out = expand("results/lfd/library/{kind}", kind=config["library"]["kinds"]) + [
+        "results/lfd/library/diverse.json", "results/lfd/library/retrieval.json",
+        "results/lfd/library/diverse.png"]
+    if config["matching"].get("hybrids"):
+        out += ["results/matching/ranked.json", "results/matching/diverse.json",
+                "results/matching/gallery.png"]
+    return out

@@ -19,7 +19,8 @@ rule library_sheet:
     input:
         "results/library/{kind}",
     output:
-        "results/library/{kind}.png",
+        report("results/library/{kind}.png", caption="../report/library.rst", category="Library",
+               subcategory="{kind}"),
     params:
         shown=12,
     log:

@@ -26,7 +26,8 @@ rule matching_sheets:
         report="results/matching/experiment.json",
         hybrids="results/matching/hybrids",
     output:
-        directory("results/matching/sheets"),
+        report(directory("results/matching/sheets"), patterns=["{name}.png"],
+               caption="../report/matching.rst", category="Partial matching"),
     log:
         "logs/matching/sheets.log",
     conda:

@@ -51,8 +51,11 @@ rule evaluate_models:
         models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
     output:
         report="results/models/evaluation.json",
-        confusion="results/models/confusion.png",
-        distributions="results/models/distributions.png",
+        confusion=report("results/models/confusion.png", caption="../report/confusion.rst",
+                         category="Functionality models"),
+        distributions=report("results/models/distributions.png",
+                             caption="../report/distributions.rst",
+                             category="Functionality models"),
     params:
         settings=config.get("models", {}),
     log:
@@ -69,7 +72,8 @@ rule scene_sheet:
         points=expand("results/preprocess/library/{kind}", kind=config["library"]["kinds"]),
         scenes=expand("results/scenes/{kind}", kind=config["library"]["kinds"]),
     output:
-        "results/scenes/sheet.png",
+        report("results/scenes/sheet.png", caption="../report/scenes.rst",
+               category="Functionality models"),
     log:
         "logs/scene_sheet.log",
     conda:

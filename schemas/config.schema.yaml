@@ -133,3 +133,36 @@ properties:
         minimum: 1
         default: 3
         description: Runs of every search per hybrid; the reported seconds are their median.
+  diversity:
+    type: object
+    description: Diversity selection by light field descriptors (results/lfd).
+    additionalProperties: false
+    default: {}
+    properties:
+      fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.5
+        description: Share of a set that farthest point sampling keeps (a set too small for it is kept whole).
+      shown:
+        type: integer
+        minimum: 1
+        default: 24
+        description: Kept library shapes drawn on results/lfd/library/diverse.png.
+  gallery:
+    type: object
+    description: Ranked galleries (results/matching/gallery.png).
+    additionalProperties: false
+    default: {}
+    properties:
+      scores:
+        type: string
+        enum: [combinatorial, reverse-beam-w1, reverse-beam-w2, reverse-beam-w3, forward-beam-n1, forward-beam-n2, forward-beam-n3, simplified, exact]
+        default: exact
+        description: Which search's scores rank the experiment's hybrids.
+      rank_by:
+        type: string
+        enum: [s_p, s_m]
+        default: s_p
+        description: Rank by functional plausibility (s_p) or multi-functionality (s_m); ties go to the other score, then the id.

@@ -74,8 +74,21 @@ def test_workflow_runs_and_resumes(workdir):
     assert scores["format"] == "fame-scores/1" and scores["id"] == "chair_table"
     assert "Table 5.9" in (res / "matching" / "tables.md").read_text()
     assert (res / "matching" / "sheets" / "chair_table.png").exists()
+    ranked = json.loads((res / "matching" / "ranked.json").read_text())
+    assert [e["id"] for e in ranked["shapes"]] == ["chair_table"]
+    assert (res / "matching" / "gallery.png").exists()
+    assert sorted(p.name for p in (res / "lfd" / "library" / "chair").glob("*.npy")) == [
+        "chair_0000.npy", "chair_0001.npy"]
+    diverse = json.loads((res / "lfd" / "library" / "diverse.json").read_text())
+    assert len(diverse["ids"]) == 4 and len(diverse["kept"]) == 2
+    retrieval = json.loads((res / "lfd" / "library" / "retrieval.json").read_text())
+    assert 0 <= retrieval["precision_at_1"] <= 1
     again = snakemake(workdir)
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr
+    report = snakemake(workdir, "--report", str(workdir / "report.html"))
+    assert report.returncode == 0, report.stderr[-2000:]
+    html = (workdir / "report.html").read_text(errors="replace")
+    assert "Gallery" in html and "Partial matching" in html
 
 
 def test_bad_config_is_one_clear_error(workdir):
