@@ -5,19 +5,10 @@ import json
 import pytest
 from shapes import simple_chair
 
-from fame.cli import main
+from cli import run
 from fame.shape import load_shape, save_shape
 
 
-def run(capsys, *argv):
-    """Run ``fame ARGV``; return (exit code, stdout, stderr)."""
-    try:
-        main(list(argv))
-        code = 0
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 def test_library_render_and_inspect(tmp_path, capsys):

@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from fame.cli import main
+from cli import run
 from fame.errors import FameError
 from fame.functionality.model import CategoryModel, load_model, save_model
 from fame.functionality.properties import NAMES, ShapeProperties, local_shape
@@ -56,15 +56,6 @@ def chair_item(training, index=0):
     return [it for it in training["items"] if it[0].categories == ["chair"]][index]
 
 
-def run(capsys, *argv):
-    """Run ``fame ARGV``; return (exit code, stdout, stderr)."""
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 # ---------------------------------------------------------------- properties

@@ -7,7 +7,7 @@ import pytest
 from PIL import Image
 from shapes import simple_chair, simple_table
 
-from fame.cli import main
+from cli import run
 from fame.diversity import diverse_artefact, farthest_point_order, keep_count
 from fame.errors import FameError
 from fame.gallery import caption, rank, ranked_artefact, render_gallery, shape_labels
@@ -105,14 +105,6 @@ def test_shape_labels(two_shapes):
     assert shape_labels(two_shapes[1]) == ["placement", "support"]
 
 
-def run(capsys, *argv):
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 def test_cli_lfd_and_diverse(two_shapes, tmp_path, capsys):

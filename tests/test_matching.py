@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from shapes import simple_chair, simple_table
 
-from fame.cli import main
+from cli import run
 from fame.compose import join
 from fame.contacts import relation_graph
 from fame.errors import FameError
@@ -301,14 +301,6 @@ def saved(tmp_path_factory, models, hybrid):
     return root
 
 
-def run(capsys, *argv):
-    try:
-        main([str(a) for a in argv])
-        code = 0
-    except SystemExit as exc:
-        code = exc.code
-    out = capsys.readouterr()
-    return code, out.out, out.err
 
 
 def test_cli_match_writes_a_valid_artefact(saved, capsys):
