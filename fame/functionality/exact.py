@@ -34,7 +34,6 @@ import itertools
 
 import numpy as np
 
-from ..errors import FameError
 from .model import BINARY, BINS, pair_onehot, pair_sample, unary_onehot
 from .properties import NAMES
 
@@ -116,20 +115,6 @@ def score_bound(model, inputs: BoundInputs) -> float:
     return float(min(1.0, 1.0 - d + BOUND_SLACK))
 
 
-def candidates(ps, max_units):
-    """Part bitmasks of every connected, stable proper subset of units."""
-    n = len(ps.units)
-    if n > max_units:
-        raise FameError(f"exact search refuses {n} units (at most {max_units}: it bounds "
-                        f"all 2^{n} subsets); use reverse-beam", ps.shape.id)
-    out = []
-    for units in range(1, (1 << n) - 1):
-        mask = ps.of_units(units)
-        if all(ps.valid(mask)):
-            out.append(mask)
-    return out
-
-
 def exact(ps, categories=None):
     """The combinatorial optimum of every searched category, evaluating few subsets.
 
@@ -144,11 +129,11 @@ def exact(ps, categories=None):
     fame.functionality.matching.Match
         ``params`` holds ``bounded`` (subsets bounded) and ``pruned``.
     """
-    from .matching import EXACT_MAX_UNITS
+    from .matching import EXACT_MAX_UNITS, valid_subsets
 
     scores, best, mark = ps.start()
     searched = ps.to_search(categories)
-    pool = candidates(ps, EXACT_MAX_UNITS) if searched else []
+    pool = valid_subsets(ps, EXACT_MAX_UNITS, "exact", "reverse-beam") if searched else []
     heap, counter = [], itertools.count()
     for mask in pool:
         inputs = BoundInputs(*ps.features(mask))
@@ -163,11 +148,7 @@ def exact(ps, categories=None):
             continue  # this subset cannot beat the category's best
         if mask not in visited:
             visited.add(mask)
-            ps.raws(mask, searched)
-        for f in searched:
-            s = ps.score(mask, f)
-            if s > scores[f]:
-                scores[f], best[f] = s, mask
+            ps.consider(mask, searched, scores, best)
     match = ps.finish("exact", {"bounded": len(pool), "pruned": len(pool) - len(visited)},
                       scores, best, searched, visited, mark)
     return match

@@ -255,6 +255,14 @@ class PartialShapes:
         raws = self.raws(self.full, list(self.models))
         return {c: {"raw": raws[c], "score": m.normalise(raws[c])} for c, m in self.models.items()}
 
+    def consider(self, mask: int, categories, scores: dict, best: dict) -> None:
+        """Score a partial shape for some categories (together); keep it where it beats the best."""
+        self.raws(mask, categories)
+        for c in categories:
+            s = self.score(mask, c)
+            if s > scores[c]:
+                scores[c], best[c] = s, mask
+
     # ------------------------------------------------------------ results
     def entry(self, mask: int, score: float) -> dict:
         """A ``best`` entry: score, parts and stability of a partial shape."""
@@ -284,6 +292,22 @@ class PartialShapes:
 
 
 # ---------------------------------------------------------------- searches
+def valid_subsets(ps: PartialShapes, max_units: int, method: str, instead: str) -> list:
+    """Part bitmasks of every connected, stable proper subset of units.
+
+    Raises
+    ------
+    FameError
+        Above ``max_units`` units, naming the ``method`` and what to use ``instead``.
+    """
+    n = len(ps.units)
+    if n > max_units:
+        raise FameError(f"{method} search refuses {n} units (at most {max_units}: 2^{n} "
+                        f"subsets); use {instead}", ps.shape.id)
+    masks = (ps.of_units(units) for units in range(1, (1 << n) - 1))
+    return [mask for mask in masks if all(ps.valid(mask))]
+
+
 def combinatorial(ps: PartialShapes, categories=None) -> Match:
     """Algorithm 2: every connected, stable subset of units, every category.
 
@@ -292,27 +316,13 @@ def combinatorial(ps: PartialShapes, categories=None) -> Match:
     FameError
         Above :data:`COMBINATORIAL_MAX_UNITS` units.
     """
-    n = len(ps.units)
-    if n > COMBINATORIAL_MAX_UNITS:
-        raise FameError(f"combinatorial search refuses {n} units (at most "
-                        f"{COMBINATORIAL_MAX_UNITS}: 2^{n} subsets); use reverse-beam or exact",
-                        ps.shape.id)
+    pool = valid_subsets(ps, COMBINATORIAL_MAX_UNITS, "combinatorial", "reverse-beam or exact")
     scores, best, mark = ps.start()
     wanted = list(ps.models) if categories is None else searched_categories(
         ps.shape, ps.models, categories)
-    visited = set()
-    for units in range(1, (1 << n) - 1):
-        mask = ps.of_units(units)
-        connected, stable = ps.valid(mask)
-        if not (connected and stable):
-            continue
-        visited.add(mask)
-        ps.raws(mask, wanted)
-        for c in wanted:
-            s = ps.score(mask, c)
-            if s > scores[c]:
-                scores[c], best[c] = s, mask
-    return ps.finish("combinatorial", {}, scores, best, wanted, visited, mark)
+    for mask in pool:
+        ps.consider(mask, wanted, scores, best)
+    return ps.finish("combinatorial", {}, scores, best, wanted, set(pool), mark)
 
 
 def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: int = 3,
@@ -392,16 +402,9 @@ def simplified(ps: PartialShapes, categories=None) -> Match:
     scores, best, mark = ps.start()
     wanted = list(ps.models) if categories is None else searched_categories(
         ps.shape, ps.models, categories)
-    visited = set()
-    for mask in parent_masks(ps):
-        if mask == ps.full or not all(ps.valid(mask)):
-            continue
-        visited.add(mask)
-        ps.raws(mask, wanted)
-        for c in wanted:
-            s = ps.score(mask, c)
-            if s > scores[c]:
-                scores[c], best[c] = s, mask
+    visited = {m for m in parent_masks(ps) if m != ps.full and all(ps.valid(m))}
+    for mask in sorted(visited):
+        ps.consider(mask, wanted, scores, best)
     return ps.finish("simplified", {}, scores, best, wanted, visited, mark)
 
 
