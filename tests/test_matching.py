@@ -146,6 +146,19 @@ def test_bank_scores_like_each_model_alone(hybrid, models):
             assert np.allclose(ev.unary_terms, alone.unary_terms, atol=1e-6)
 
 
+def test_a_replaced_alpha_is_used_at_once(hybrid, models):
+    import dataclasses
+
+    shape, props, _ = hybrid
+    keep, feats = props.features()
+    model = dataclasses.replace(models["chair"])
+    before = model.evaluate(feats, props.points[keep]).score
+    model.alpha = np.full_like(model.alpha, 1 / len(model.alpha))
+    fresh = dataclasses.replace(model)  # no cached bank
+    after = model.evaluate(feats, props.points[keep]).score
+    assert after != before and after == fresh.evaluate(feats, props.points[keep]).score
+
+
 def test_score_bound_is_an_upper_bound(hybrid, models):
     shape, props, graph = hybrid
     ps = M.PartialShapes(shape, props, graph, models)

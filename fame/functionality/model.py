@@ -205,10 +205,13 @@ class CategoryModel:
         """
         from .bank import ModelBank
 
-        key = (id(self.alpha), id(self.ratio), id(self.unary), id(self.binary))
+        # The bank stacks the training descriptors once; it is rebuilt when an array it
+        # was built from is replaced (as training does with alpha). The cache holds the
+        # arrays themselves, so identity comparison is safe.
+        parts = (self.alpha, self.ratio, self.unary, self.binary)
         cached = self.__dict__.get("_bank")
-        if cached is None or cached[0] != key:  # stacked training descriptors, built once
-            cached = self.__dict__["_bank"] = (key, ModelBank([self]))
+        if cached is None or any(a is not b for a, b in zip(cached[0], parts)):
+            cached = self.__dict__["_bank"] = (parts, ModelBank([self]))
         bank = cached[1]
         prepared = prepared if prepared is not None else prepare(features, points)
         return bank.evaluate(prepared, exclude)[0]
