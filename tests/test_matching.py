@@ -233,7 +233,7 @@ def test_exact_equals_combinatorial_with_fewer_evaluations(hybrid, models):
     exact = M.match(partial_shapes(hybrid, models), "exact")
     assert exact.searched == ["chair", "table"]
     for c in exact.searched:
-        assert exact.scores[c] == comb.scores[c]
+        assert exact.scores[c] == comb.scores[c] and exact.best[c] == comb.best[c]
     assert exact.evaluations <= comb.evaluations
     assert exact.params["bounded"] == comb.evaluations - 1  # every connected, stable proper subset
 

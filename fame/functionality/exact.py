@@ -23,8 +23,10 @@ weight field, and the nearest training descriptor is taken per term as the
 model does, so ``1 - sum(minima)`` bounds the raw score from above, and the
 monotone normalisation keeps the order. Subsets are evaluated in decreasing
 order of their bounds, all searched categories at once; a category is settled
-when its best score reaches the bound of every subset not yet evaluated. The
-result equals the combinatorial search's for the searched categories.
+when its best score reaches the bound of every subset not yet evaluated (ties
+of normalised scores go to the higher raw score, as in every search). The
+result, score and partial shape, equals the combinatorial search's for the
+searched categories.
 """
 
 from __future__ import annotations
@@ -138,14 +140,15 @@ def exact(ps, categories=None):
     for mask in pool:
         inputs = BoundInputs(*ps.features(mask))
         for c in searched:
-            bound = ps.models[c].normalise(score_bound(ps.models[c], inputs))
-            if bound > scores[c]:
-                heapq.heappush(heap, (-bound, next(counter), c, mask))
+            raw = score_bound(ps.models[c], inputs)
+            bound = (ps.models[c].normalise(raw), raw)
+            if bound > (scores[c], ps.raw(best[c], c)):
+                heapq.heappush(heap, (-bound[0], -bound[1], next(counter), c, mask))
     visited = set()
     while heap:
-        neg_bound, _, c, mask = heapq.heappop(heap)
-        if -neg_bound <= scores[c]:
-            continue  # this subset cannot beat the category's best
+        neg_norm, neg_raw, _, c, mask = heapq.heappop(heap)
+        if (-neg_norm, -neg_raw) <= (scores[c], ps.raw(best[c], c)):
+            continue  # this subset cannot beat the category's best (ties as in beats())
         if mask not in visited:
             visited.add(mask)
             ps.consider(mask, searched, scores, best)

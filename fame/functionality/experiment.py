@@ -155,8 +155,8 @@ def summary(shapes) -> dict:
         for s in shapes]
     if all("exact" in s["methods"] for s in shapes):
         out["exact_equals_combinatorial"] = sum(
-            all(abs(meth(s, "exact")["best"][c]["score"] - meth(s, "combinatorial")["best"][c]["score"])
-                < 1e-9 for c in meth(s, "exact")["searched"]) for s in shapes)
+            all(meth(s, "exact")["best"][c] == meth(s, "combinatorial")["best"][c]
+                for c in meth(s, "exact")["searched"]) for s in shapes)
         out["exact_over_reverse_w2_evaluations"] = [
             round(meth(s, "exact")["evaluations"] / meth(s, "reverse-beam-w2")["evaluations"], 3)
             for s in shapes]

@@ -123,12 +123,17 @@ class Match:
         return sum(s >= THETA for s in self.scores.values())
 
     def to_json(self) -> dict:
-        """The method-level summary of the experiment tables."""
+        """The method-level summary of the experiment tables.
+
+        A category's ``best`` gives its final ``score`` (0 where the functional
+        space is blocked), the partial shape's own normalised score (``match``)
+        and its parts.
+        """
         return {"s_p": round(self.s_p, 5), "s_m": self.s_m, "seconds": round(self.seconds, 5),
                 "evaluations": self.evaluations,
                 "category_evaluations": self.category_evaluations,
-                "best": {c: {"score": round(self.scores[c], 5), "parts": b["parts"]}
-                         for c, b in self.best.items()}}
+                "best": {c: {"score": round(self.scores[c], 5), "match": b["score"],
+                             "parts": b["parts"]} for c, b in self.best.items()}}
 
 
 class PartialShapes:
@@ -255,13 +260,22 @@ class PartialShapes:
         raws = self.raws(self.full, list(self.models))
         return {c: {"raw": raws[c], "score": m.normalise(raws[c])} for c, m in self.models.items()}
 
+    def beats(self, mask: int, category: str, scores: dict, best: dict) -> bool:
+        """Whether a partial shape beats the category's best so far.
+
+        Normalised scores are steps of the training distributions, so ties are
+        common; they go to the higher raw score, so that every search that
+        finds the same optimum also picks the same partial shape.
+        """
+        return ((self.score(mask, category), self.raw(mask, category))
+                > (scores[category], self.raw(best[category], category)))
+
     def consider(self, mask: int, categories, scores: dict, best: dict) -> None:
         """Score a partial shape for some categories (together); keep it where it beats the best."""
         self.raws(mask, categories)
         for c in categories:
-            s = self.score(mask, c)
-            if s > scores[c]:
-                scores[c], best[c] = s, mask
+            if self.beats(mask, c, scores, best):
+                scores[c], best[c] = self.score(mask, c), mask
 
     # ------------------------------------------------------------ results
     def entry(self, mask: int, score: float) -> dict:
