@@ -111,10 +111,11 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=
              for p in a.parts if p.id in set(parts_a)]
     parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"{b.id}_{p.symmetry}")
               for p in b.parts if p.id in set(parts_b)]
-    lineage = {"parents": [a.id, b.id], "operation": f"compose-{place.replace('_', '-')}",
+    key_b = b.id if b.id != a.id else f"{b.id}_b"  # a shape joined to itself
+    lineage = {"parents": [a.id, key_b], "operation": f"compose-{place.replace('_', '-')}",
                "replaced": sorted(replaced) if place == "exchange" else [],
-               "parent_categories": {a.id: list(a.categories), b.id: list(b.categories)},
-               "parent_parts": {a.id: sorted(parts_a), b.id: sorted(p + offset for p in parts_b)}}
+               "parent_categories": {a.id: list(a.categories), key_b: list(b.categories)},
+               "parent_parts": {a.id: sorted(parts_a), key_b: sorted(p + offset for p in parts_b)}}
     return Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,
                  np.concatenate([va, vb]), np.concatenate([fa, fb + len(va)]),
                  np.concatenate([pa, pb + offset]), lineage, {})

@@ -119,6 +119,13 @@ def test_join_on_top_rests_on_the_first_shape():
     assert relation_graph(contacts(shape, PARAMS)).number_of_edges() >= 9
 
 
+def test_join_a_shape_to_itself_keeps_both_part_sets():
+    chair = simple_chair("c")
+    shape = join(chair, chair.part_ids, chair, chair.part_ids, "cc")
+    assert shape.lineage["parents"] == ["c", "c_b"]
+    assert shape.lineage["parent_parts"] == {"c": [0, 1, 2, 3, 4, 5], "c_b": [6, 7, 8, 9, 10, 11]}
+
+
 def test_join_exchange_and_bad_requests():
     table = simple_table("t")
     shape = join(table, [0], simple_chair("c"), [2, 3, 4, 5], "legs", "exchange", [1, 2, 3, 4])

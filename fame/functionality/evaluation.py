@@ -73,25 +73,6 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
                            for c, s in rows]}
 
 
-def hybrid(a, b, shape_id):
-    """Join shape ``b`` to the right (+X) of shape ``a``, touching, both on the floor.
-
-    Returns the hybrid and the part ids that came from each parent.
-    """
-    from ..shape import Part, Shape
-
-    shift = np.array([a.vertices[:, 0].max() - b.vertices[:, 0].min(), 0.0, 0.0])
-    offset = max(a.part_ids) + 1
-    parts = [Part(p.id, p.name, p.label, p.symmetry and f"a_{p.symmetry}") for p in a.parts]
-    parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"b_{p.symmetry}")
-              for p in b.parts]
-    shape = Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,
-                  np.concatenate([a.vertices, b.vertices + shift]),
-                  np.concatenate([a.faces, b.faces + len(a.vertices)]),
-                  np.concatenate([a.face_part, b.face_part + offset]))
-    return shape, list(a.part_ids), [p + offset for p in b.part_ids]
-
-
 #: Category pairs of the hybrid test (first joined to the left of the second).
 HYBRID_PAIRS = [("chair", "desk"), ("chair", "table"), ("shelf", "cart"), ("stool", "cabinet"),
                 ("bed", "shelf"), ("bench", "coat_stand"), ("sofa", "tv_bench"),
@@ -100,6 +81,7 @@ HYBRID_PAIRS = [("chair", "desk"), ("chair", "table"), ("shelf", "cart"), ("stoo
 
 def hybrids(models, seed=2, per_pair=2) -> dict:
     """Whole-hybrid score vs the parent's own parts, per parent category (raw scores)."""
+    from ..compose import join
     from ..library import generate
 
     rows = []
@@ -107,7 +89,9 @@ def hybrids(models, seed=2, per_pair=2) -> dict:
         if ca not in models or cb not in models:
             continue
         for i in range(per_pair):
-            shape, pa, pb = hybrid(generate(ca, seed, i), generate(cb, seed, i), f"{ca}_{cb}_{i}")
+            a, b = generate(ca, seed, i), generate(cb, seed, i)
+            shape = join(a, a.part_ids, b, b.part_ids, f"{ca}_{cb}_{i}")
+            pa, pb = shape.lineage["parent_parts"].values()
             props = ShapeProperties.of_shape(shape)
             whole = all_scores(models, props)
             for cat, own in ((ca, pa), (cb, pb)):

@@ -14,7 +14,9 @@ Common rules (Algorithms 2-4 of the seed):
   units keep the searches at the size the seed's shapes have (about 8).
 * Disconnected partial shapes (relation graph, :mod:`fame.validity`) are never
   scored. The combinatorial, simplified and exact searches skip unstable ones;
-  the beam searches keep them with 0.1 taken from their raw score.
+  the beam searches keep them with 0.1 taken from their normalised score (the
+  thesis takes it from the raw score, whose spread is wider there than ours;
+  the aim is the same: stable shapes first in the beam).
 * The beam searches (and the exact search) look only at the *searched*
   categories: the shape's parents' categories (``lineage.parent_categories``,
   else the shape's ``categories``, else every category), minus those whose
@@ -36,7 +38,6 @@ import itertools
 import time
 from dataclasses import dataclass, field
 
-
 from ..errors import FameError
 from ..validity import Validity
 from .bank import ModelBank
@@ -44,12 +45,12 @@ from .model import prepare
 
 #: Score threshold of the early stop and of the multi-functionality count.
 THETA = 0.9
-#: Taken from the raw score of an unstable partial shape in the beam searches.
+#: Taken from the normalised score of an unstable partial shape in the beam searches.
 UNSTABLE_PENALTY = 0.1
 #: Most units the combinatorial search accepts (2^12 subsets).
 COMBINATORIAL_MAX_UNITS = 12
 #: Most units the exact search accepts (it bounds all 2^n subsets, cheaply).
-EXACT_MAX_UNITS = 16
+EXACT_MAX_UNITS = 14
 #: Search methods, as named on the command line.
 METHODS = ("combinatorial", "reverse-beam", "forward-beam", "simplified", "exact")
 
