@@ -372,3 +372,31 @@ def test_recipes_are_checked(tmp_path):
         experiment.load_recipes(tmp_path / "r.yaml")
     with pytest.raises(FameError, match="not found"):
         experiment.load_recipes(tmp_path / "missing.yaml")
+
+
+# ---------------------------------------------------------------- real shapes
+def _ikea_models():
+    from fame.datasets import ikea_models
+
+    return ikea_models()
+
+
+@pytest.mark.skipif(not _ikea_models(), reason="IKEA real data absent")
+def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
+    from fame.importer import import_shape
+    from fame.shape import load_shape
+
+    checked = 0
+    for model in _ikea_models()[::12]:  # five models spread over the set
+        try:
+            shape = load_shape(import_shape(model, tmp_path))
+        except FameError:
+            continue
+        props, graph = analysed(shape)
+        comb = M.combinatorial(M.PartialShapes(shape, props, graph, models))
+        exact = M.match(M.PartialShapes(shape, props, graph, models), "exact",
+                        categories=list(models))
+        for c in exact.searched:
+            assert exact.best[c] == comb.best[c], (shape.id, c)
+        checked += 1
+    assert checked >= 3
