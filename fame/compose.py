@@ -107,11 +107,11 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=
         diag = max(np.linalg.norm(np.ptp(va, axis=0)), np.linalg.norm(np.ptp(vb, axis=0)))
         vb[:, axis] += slide_to_contact(_surface(va, fa), _surface(vb, fb), CELL * diag, axis)
     offset = max(a.part_ids) + 1
+    key_b = b.id if b.id != a.id else f"{b.id}_b"  # a shape joined to itself
     parts = [Part(p.id, p.name, p.label, p.symmetry and f"{a.id}_{p.symmetry}")
              for p in a.parts if p.id in set(parts_a)]
-    parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"{b.id}_{p.symmetry}")
+    parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"{key_b}_{p.symmetry}")
               for p in b.parts if p.id in set(parts_b)]
-    key_b = b.id if b.id != a.id else f"{b.id}_b"  # a shape joined to itself
     lineage = {"parents": [a.id, key_b], "operation": f"compose-{place.replace('_', '-')}",
                "replaced": sorted(replaced) if place == "exchange" else [],
                "parent_categories": {a.id: list(a.categories), key_b: list(b.categories)},

@@ -124,6 +124,7 @@ def test_join_a_shape_to_itself_keeps_both_part_sets():
     shape = join(chair, chair.part_ids, chair, chair.part_ids, "cc")
     assert shape.lineage["parents"] == ["c", "c_b"]
     assert shape.lineage["parent_parts"] == {"c": [0, 1, 2, 3, 4, 5], "c_b": [6, 7, 8, 9, 10, 11]}
+    assert [2, 3, 4, 5] in M.shape_units(shape) and [8, 9, 10, 11] in M.shape_units(shape)
 
 
 def test_join_exchange_and_bad_requests():
