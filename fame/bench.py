@@ -93,8 +93,13 @@ def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
     -------
     dict
         ``one_category_ms`` (median over categories and repeats, whole and
-        partial shapes) and ``all_categories_ms`` (all models on one shape).
+        partial shapes), ``all_categories_ms`` (all models on one shape, one
+        after the other) and ``all_categories_together_ms`` (all models refined
+        together in a :class:`~fame.functionality.bank.ModelBank`, as partial
+        matching does).
     """
+    from .functionality.bank import ModelBank
+    from .functionality.model import prepare
     from .functionality.properties import ShapeProperties
     from .functionality.scoring import load_models
     from .library import generate
@@ -115,9 +120,17 @@ def bench_score(repeats: int = 5, models_dir="results/models") -> dict:
         for m in models.values():
             m.evaluate(feats, props.points[mask])
 
+    bank = ModelBank(list(models.values()))
+
+    def all_categories_together():
+        mask, feats = props.features()
+        bank.evaluate(prepare(feats, props.points[mask]))
+
     return {"one_category_ms": round(statistics.median(one) * 1000, 2),
             "one_category_max_ms": round(max(one) * 1000, 2),
             "all_categories_ms": round(median_seconds(all_categories, repeats) * 1000, 2),
+            "all_categories_together_ms": round(
+                median_seconds(all_categories_together, repeats) * 1000, 2),
             "categories": len(models), "points": int(len(props.points)), "repeats": repeats}
 
 
