@@ -19,9 +19,11 @@ from .errors import FameError
 RANK_KEYS = ("s_p", "s_m")
 
 
-def shape_labels(shape) -> list:
-    """The functionality labels a shape's parts carry, sorted."""
-    return sorted({p.label for p in shape.parts if p.label})
+def labels_carried(shape) -> list:
+    """The functionality labels a shape's parts carry, sorted by name."""
+    from .render import labels_present
+
+    return sorted(label for label in labels_present([shape]) if label)
 
 
 def rank(entries, by: str = "s_p") -> list:
@@ -57,7 +59,7 @@ def ranked_artefact(shapes, scores, by: str = "s_p") -> dict:
     if missing:
         raise FameError(f"no scores for shapes {missing}")
     entries = [{"id": s.id, "s_p": scores[s.id]["s_p"], "s_m": scores[s.id]["s_m"],
-                "method": scores[s.id]["method"], "labels": shape_labels(s)} for s in shapes]
+                "method": scores[s.id]["method"], "labels": labels_carried(s)} for s in shapes]
     return {"format": "fame-ranked/1", "by": by, "shapes": rank(entries, by)}
 
 

@@ -10,7 +10,7 @@ from shapes import simple_chair, simple_table
 from cli import run
 from fame.diversity import diverse_artefact, farthest_point_order, keep_count
 from fame.errors import FameError
-from fame.gallery import caption, rank, ranked_artefact, render_gallery, shape_labels
+from fame.gallery import caption, labels_carried, rank, ranked_artefact, render_gallery
 from fame.render import sheet_size
 from fame.schemas import validate
 from fame.shape import save_shape
@@ -101,8 +101,8 @@ def test_two_line_captions_take_more_of_the_tile(two_shapes):
     assert two["caption_h"] > one["caption_h"] and two["size"] == one["size"]
 
 
-def test_shape_labels(two_shapes):
-    assert shape_labels(two_shapes[1]) == ["placement", "support"]
+def test_labels_carried(two_shapes):
+    assert labels_carried(two_shapes[1]) == ["placement", "support"]
 
 
 

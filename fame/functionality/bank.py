@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import BINARY, BINS, DTYPE, STEP_SIZE, STEPS, TEMPERATURE, Evaluation, prepare
+from .model import BINARY, BINS, DTYPE, STEP_SIZE, STEPS, TEMPERATURE, Evaluation
 from .properties import NAMES
 
 
@@ -186,8 +186,3 @@ class ModelBank:
                                   np.vstack([uterms[lo:hi], u_whole[c][None]]).astype(np.float64),
                                   bterms[self.pair_rows[c]].astype(np.float64)))
         return out
-
-    def scores(self, features, points, prepared=None) -> list:
-        """Raw scores of every model on a (partial) shape."""
-        prepared = prepared if prepared is not None else prepare(features, points)
-        return [ev.score for ev in self.evaluate(prepared)]
