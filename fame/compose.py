@@ -67,17 +67,18 @@ def slide_to_contact(a_points, b_points, cell, axis=0) -> float:
 PLACEMENTS = ("beside", "on_top", "exchange")
 
 
-def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=None) -> Shape:
+def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=None,
+         contacts_a=None, contacts_b=None) -> Shape:
     """A hybrid of ``parts_a`` of shape ``a`` and ``parts_b`` of shape ``b``.
 
     ``place="beside"``: ``b``'s parts stand on the floor, centred on ``a`` in
     Y, slid along -X until they touch ``a``. ``place="on_top"``: they are
-    centred over ``a`` and lowered until they rest on it. Part ids of ``b`` are
-    shifted past those of ``a``; symmetry groups are prefixed by the parent's
-    id; the lineage records the parents, their categories and which hybrid
-    parts each gave. ``place="exchange"``: they take the place of ``replaced``,
-    parts of ``a`` not in ``parts_a`` (the crossover's initial alignment: box
-    centres matched, uniform scale so that the longest box sides agree).
+    centred over ``a`` and lowered until they rest on it. ``place="exchange"``:
+    they take the place of ``replaced``, the parts of ``a`` left out of
+    ``parts_a``, by the crossover's placement (:func:`exchange`). Part ids of
+    ``b`` are shifted past those of ``a``; symmetry groups are prefixed by the
+    parent's id; the lineage records the parents, their categories and which
+    hybrid parts each gave.
 
     Raises
     ------
@@ -86,34 +87,89 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=
     """
     if place not in PLACEMENTS:
         raise FameError(f"unknown placement {place!r}; choose from {', '.join(PLACEMENTS)}")
-    va, fa, pa = _kept(a, parts_a)
-    vb, fb, pb = _kept(b, parts_b)
-    centre_a = (va.min(axis=0) + va.max(axis=0)) / 2
-    vb = vb - (vb.min(axis=0) + vb.max(axis=0)) / 2  # b centred on the origin ...
     if place == "exchange":
         if not replaced or set(replaced) & set(parts_a) or set(replaced) - set(a.part_ids):
             raise FameError(f"exchange needs replaced parts of {a.id} outside {sorted(parts_a)}, "
                             f"got {replaced}", a.id)
-        vr = _kept(a, replaced)[0]
-        scale = np.ptp(vr, axis=0).max() / max(np.ptp(vb, axis=0).max(), 1e-12)
-        vb = vb * scale + (vr.min(axis=0) + vr.max(axis=0)) / 2
-    else:
-        axis = 0 if place == "beside" else 2
-        if place == "beside":  # ... then on the floor, centred on a in y, past a in x
-            vb += np.array([va[:, 0].max() - vb[:, 0].min(), centre_a[1],
-                            va[:, 2].min() - vb[:, 2].min()])
-        else:  # ... then centred over a, above it
-            vb += np.array([centre_a[0], centre_a[1], va[:, 2].max() - vb[:, 2].min()])
-        diag = max(np.linalg.norm(np.ptp(va, axis=0)), np.linalg.norm(np.ptp(vb, axis=0)))
-        vb[:, axis] += slide_to_contact(_surface(va, fa), _surface(vb, fb), CELL * diag, axis)
+        return exchange(a, replaced, b, parts_b, shape_id, contacts_a, contacts_b,
+                        keep=parts_a)
+    va, fa, pa = _kept(a, parts_a)
+    vb, fb, pb = _kept(b, parts_b)
+    centre_a = (va.min(axis=0) + va.max(axis=0)) / 2
+    vb = vb - (vb.min(axis=0) + vb.max(axis=0)) / 2  # b centred on the origin ...
+    axis = 0 if place == "beside" else 2
+    if place == "beside":  # ... then on the floor, centred on a in y, past a in x
+        vb += np.array([va[:, 0].max() - vb[:, 0].min(), centre_a[1],
+                        va[:, 2].min() - vb[:, 2].min()])
+    else:  # ... then centred over a, above it
+        vb += np.array([centre_a[0], centre_a[1], va[:, 2].max() - vb[:, 2].min()])
+    diag = max(np.linalg.norm(np.ptp(va, axis=0)), np.linalg.norm(np.ptp(vb, axis=0)))
+    vb[:, axis] += slide_to_contact(_surface(va, fa), _surface(vb, fb), CELL * diag, axis)
+    return _assemble(a, parts_a, (va, fa, pa), b, parts_b, (vb, fb, pb), shape_id,
+                     f"compose-{place.replace('_', '-')}", [])
+
+
+def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=None,
+             contacts_donor=None, keep=None) -> Shape:
+    """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
+
+    The incoming group is placed by :mod:`fame.placement` (box alignment, then
+    contact refinement, proportions of labeled parts restored); it is not rotated.
+
+    Parameters
+    ----------
+    target, donor : fame.shape.Shape
+    outgoing, incoming : iterable of int
+        Part ids of the group leaving ``target`` and of the group coming from ``donor``.
+    contacts_target, contacts_donor : dict, optional
+        Their contacts artefacts (computed with the default parameters if not given).
+    keep : iterable of int, optional
+        Parts of ``target`` that stay (default: all but ``outgoing``).
+
+    Returns
+    -------
+    fame.shape.Shape
+        The offspring; ``lineage.placement`` records whether the refinement held
+        and how many contact pairs it matched.
+    """
+    from . import placement
+    from .preprocess import PreprocessParams, contacts
+
+    outgoing = sorted(set(outgoing))
+    keep = sorted(set(target.part_ids) - set(outgoing)) if keep is None else sorted(keep)
+    if contacts_target is None:
+        contacts_target = contacts(target, PreprocessParams())
+    if contacts_donor is None:
+        contacts_donor = contacts(donor, PreprocessParams())
+    va, fa, pa = _kept(target, keep)
+    vb, fb, pb = _kept(donor, incoming)
+    vout = _kept(target, outgoing)[0]
+    diagonal = float(np.linalg.norm(np.ptp(target.vertices, axis=0)))
+    first = placement.initial_alignment(vb, vout)
+    placed = placement.refine(first, placement.group_contacts(contacts_donor, incoming),
+                              placement.group_contacts(contacts_target, outgoing), diagonal,
+                              placement.box_ratio(vb, vout))
+    vb = placed.apply(vb)
+    labeled = {p.id for p in donor.parts if p.label is not None}
+    for pid in np.unique(pb):
+        used = np.unique(fb[pb == pid])
+        vb[used] = placement.restore_proportions(vb[used], pid in labeled, placed.scale)
+    shape = _assemble(target, keep, (va, fa, pa), donor, incoming, (vb, fb, pb), shape_id,
+                      "exchange", outgoing)
+    shape.lineage["placement"] = {"refined": placed.refined, "matched_contacts": placed.matched}
+    return shape
+
+
+def _assemble(a, parts_a, mesh_a, b, parts_b, mesh_b, shape_id, operation, replaced) -> Shape:
+    """The hybrid shape of two placed meshes, with its parts, categories and lineage."""
+    (va, fa, pa), (vb, fb, pb) = mesh_a, mesh_b
     offset = max(a.part_ids) + 1
     key_b = b.id if b.id != a.id else f"{b.id}_b"  # a shape joined to itself
     parts = [Part(p.id, p.name, p.label, p.symmetry and f"{a.id}_{p.symmetry}")
              for p in a.parts if p.id in set(parts_a)]
     parts += [Part(p.id + offset, p.name, p.label, p.symmetry and f"{key_b}_{p.symmetry}")
               for p in b.parts if p.id in set(parts_b)]
-    lineage = {"parents": [a.id, key_b], "operation": f"compose-{place.replace('_', '-')}",
-               "replaced": sorted(replaced) if place == "exchange" else [],
+    lineage = {"parents": [a.id, key_b], "operation": operation, "replaced": sorted(replaced),
                "parent_categories": {a.id: list(a.categories), key_b: list(b.categories)},
                "parent_parts": {a.id: sorted(parts_a), key_b: sorted(p + offset for p in parts_b)}}
     return Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,

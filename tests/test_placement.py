@@ -1,0 +1,77 @@
+"""The crossover's part placement (seed 3.2.1) and part group exchange."""
+
+import numpy as np
+import pytest
+from shapes import simple_chair, simple_table
+
+from fame import placement as pl
+from fame.compose import exchange
+from fame.contacts import relation_graph
+from fame.preprocess import PreprocessParams, contacts
+
+PARAMS = PreprocessParams(contact_samples=5000)
+
+
+def test_initial_alignment_matches_centres_and_the_longest_side():
+    incoming = np.array([[0, 0, 0], [4, 1, 2]], float)  # longest side: x, 4 long
+    outgoing = np.array([[10, 10, 10], [12, 20, 11]], float)  # 2 long along x
+    first = pl.initial_alignment(incoming, outgoing)
+    moved = first.apply(incoming)
+    assert np.allclose(moved.mean(axis=0), [11, 15, 10.5])
+    assert np.allclose(np.ptp(moved, axis=0), [2, 0.5, 1])  # uniform scale 0.5
+
+
+def test_contacts_are_matched_closest_first_and_once():
+    moved = np.array([[0, 0, 0], [1, 0, 0], [5, 5, 5]], float)
+    fixed = np.array([[1.1, 0, 0], [0.2, 0, 0]], float)
+    assert pl.match_contacts(moved, fixed) == [(1, 0), (0, 1)]
+    assert pl.match_contacts(moved, np.zeros((0, 3))) == []
+
+
+def test_refinement_recovers_a_stretch_and_keeps_unspread_axes():
+    p = np.array([[-1, -1, 0], [1, -1, 0], [-1, 1, 0], [1, 1, 0]], float)
+    q = p * [3, 2, 1] + [5, 0, 1]  # contacts all at one height: z is not fitted
+    first = pl.Placement(np.zeros(3), [5, 0, 1], np.full(3, 2.5))
+    placed = pl.refine(first, p, q, diagonal=10.0)
+    assert placed.refined and placed.matched == 4
+    assert np.allclose(placed.scale, [3, 2, 2.5])
+    assert np.allclose(placed.apply(p), q)
+
+
+def test_refinement_falls_back_when_a_contact_stays_far():
+    p = np.array([[-1, 0, 0], [1, 0, 0], [0, 0, 0]], float)
+    q = np.array([[-1, 0, 0], [1, 0, 0], [0, 3, 0]], float)  # no axis scale fits the third
+    first = pl.Placement(np.zeros(3), np.zeros(3), np.ones(3))
+    placed = pl.refine(first, p, q, diagonal=5.0)
+    assert not placed.refined and np.allclose(placed.scale, 1)
+
+
+def test_labeled_parts_get_their_proportions_back():
+    cube = np.array([[0, 0, 0], [1, 1, 1]], float) * [4, 1, 1]  # x stretched 4x
+    back = pl.restore_proportions(cube, True, np.array([4.0, 1, 1]))
+    assert np.allclose(np.ptp(back, axis=0), [4, 4, 4])
+    assert np.allclose(pl.restore_proportions(cube, False, np.array([4.0, 1, 1])), cube)
+
+
+def test_exchanged_legs_meet_the_top_and_keep_the_shape_connected():
+    table, chair = simple_table("t"), simple_chair("c")
+    child = exchange(table, [1, 2, 3, 4], chair, [2, 3, 4, 5], "t_c",
+                     contacts(table, PARAMS), contacts(chair, PARAMS))
+    assert child.lineage["operation"] == "exchange"
+    assert child.lineage["replaced"] == [1, 2, 3, 4]
+    assert child.lineage["placement"]["refined"]
+    assert len(child.parts) == 5 and child.categories == ["chair", "table"]
+    legs = child.vertices[child.faces[np.isin(child.face_part, [7, 8, 9, 10])]].reshape(-1, 3)
+    # the legs stand under the table top's corners, from the floor up to it
+    assert np.isclose(legs[:, 2].max(), 0.72, atol=0.01) and np.isclose(legs[:, 2].min(), 0, atol=0.02)
+    assert 0.55 < np.abs(legs[:, 0]).max() < 0.65  # centred under the corners, thickened
+    graph = relation_graph(contacts(child, PARAMS))
+    import networkx as nx
+    assert nx.is_connected(graph)
+
+
+def test_exchange_rejects_unknown_parts():
+    from fame.errors import FameError
+
+    with pytest.raises(FameError, match="unknown"):
+        exchange(simple_table("t"), [9], simple_chair("c"), [2], "x")
