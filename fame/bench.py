@@ -5,6 +5,7 @@ from __future__ import annotations
 import statistics
 import tempfile
 import time
+from pathlib import Path
 
 
 def median_seconds(fn, repeats: int) -> float:
@@ -80,8 +81,10 @@ def bench_preprocess(repeats: int = 5) -> dict:
     return out
 
 
-def run(what: str, repeats: int = 5) -> dict:
-    """Run the benchmark ``what``."""
+def run(what: str, repeats: int = 5, count: int = 30) -> dict:
+    """Run the benchmark ``what`` (``count``: offspring of the ``offspring`` benchmark)."""
+    if what == "offspring":
+        return bench_offspring(count)
     return {"preprocess": bench_preprocess, "score": bench_score,
             "matching": bench_matching, "lfd": bench_lfd}[what](repeats)
 
@@ -152,6 +155,23 @@ def bench_matching(repeats: int = 5, models_dir="results/models", recipes="data/
     models = load_models(models_dir)
     hybrids = experiment.make_hybrids(experiment.load_recipes(recipes), parents)
     return experiment.run(hybrids, models, PreprocessParams(), repeats)
+
+
+def bench_offspring(count: int = 30, models_dir="results/models", parents="data/parents",
+                    seed: int = 0) -> dict:
+    """The searches on ``count`` random part group exchange offspring of the default parents.
+
+    See :func:`fame.functionality.experiment.offspring_benchmark`: each search
+    runs once per child (seconds are single runs, their median is reported).
+    """
+    from .functionality import experiment
+    from .functionality.scoring import load_models
+    from .preprocess import PreprocessParams
+    from .shape import load_shape
+
+    shapes = {p.stem: load_shape(p) for p in sorted(Path(parents).glob("*.json"))}
+    return experiment.offspring_benchmark(shapes, load_models(models_dir), PreprocessParams(),
+                                          count, seed)
 
 
 def dense_shape(faces: int = 20_000):

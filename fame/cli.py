@@ -198,7 +198,7 @@ def cmd_match(args):
 def cmd_bench(args):
     from . import bench
 
-    result = bench.run(args.what, repeats=args.repeats)
+    result = bench.run(args.what, repeats=args.repeats, count=args.count)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -311,11 +311,13 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_match)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
-    s.add_argument("what", choices=["preprocess", "score", "matching", "lfd"],
+    s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd"],
                    help="score and matching read the models of results/models (run snakemake "
                         "first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.add_argument("--repeats", type=int, default=5)
+    s.add_argument("--count", type=int, default=30,
+                   help="offspring: how many random exchange offspring to search")
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")

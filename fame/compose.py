@@ -137,6 +137,9 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
 
     outgoing = sorted(set(outgoing))
     keep = sorted(set(target.part_ids) - set(outgoing)) if keep is None else sorted(keep)
+    if not keep:
+        raise FameError(f"exchanging parts {outgoing} would leave nothing of {target.id}",
+                        target.id)
     if contacts_target is None:
         contacts_target = contacts(target, PreprocessParams())
     if contacts_donor is None:

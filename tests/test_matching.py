@@ -369,7 +369,14 @@ def test_experiment_tables_and_summary(hybrid, models, tmp_path):
 
 def test_recipes_are_checked(tmp_path):
     (tmp_path / "r.yaml").write_text("hybrids:\n  - id: x\n    a: chair\n")
+    with pytest.raises(FameError, match="recipe 0 lacks 'b'"):
+        experiment.load_recipes(tmp_path / "r.yaml")
+    (tmp_path / "r.yaml").write_text("hybrids:\n  - {id: x, a: c, b: d, parts_b: [1], place: beside}\n"
+                                     "  - {id: y, a: c, b: d, parts_b: [1], place: exchange}\n")
     with pytest.raises(FameError, match="recipe 0 lacks 'parts_a'"):
+        experiment.load_recipes(tmp_path / "r.yaml")
+    (tmp_path / "r.yaml").write_text("hybrids:\n  - {id: y, a: c, b: d, parts_b: [1], place: exchange}\n")
+    with pytest.raises(FameError, match="recipe 0 lacks 'replaced'"):
         experiment.load_recipes(tmp_path / "r.yaml")
     with pytest.raises(FameError, match="not found"):
         experiment.load_recipes(tmp_path / "missing.yaml")
@@ -401,3 +408,34 @@ def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
             assert exact.best[c] == comb.best[c], (shape.id, c)
         checked += 1
     assert checked >= 3
+
+
+# ---------------------------------------------------------------- random offspring
+def test_offspring_benchmark_searches_valid_exchange_children(models):
+    parents = {"c": simple_chair("c"), "t": simple_table("t")}
+    result = experiment.offspring_benchmark(parents, models, PARAMS, count=2, seed=1,
+                                            units=(2, 6))
+    rows, summary = result["offspring"], result["summary"]
+    assert len(rows) == summary["offspring"] == 2
+    for row in rows:
+        assert 2 <= row["units"] <= 6
+        assert row["lineage"]["replaced"] and len(row["lineage"]["parents"]) == 2
+        assert set(row["methods"]) == set(experiment.OFFSPRING_RUNS)
+        comb = row["methods"]["combinatorial"]
+        for c in row["methods"]["exact"]["searched"]:
+            assert row["methods"]["exact"]["best"][c] == comb["best"][c]
+        assert row["methods"]["reverse-beam-w2"]["evaluations"] >= 1
+    assert summary["exact_equals_combinatorial"] == 1.0
+    assert 0 <= summary["reverse_w2_within_0.02_of_combinatorial_s_p"] <= 1
+    assert experiment.offspring_summary([]) == {"offspring": 0}
+
+
+def test_exchange_offspring_are_connected_stable_and_sized(models):
+    parents = {"c": simple_chair("c"), "t": simple_table("t")}
+    found = experiment.exchange_offspring(parents, models, PARAMS, count=3, seed=0, units=(2, 6))
+    assert found
+    for child, props, graph in found:
+        ps = M.PartialShapes(child, props, graph, models)
+        assert ps.valid(ps.full) == (True, True)
+        assert 2 <= len(M.shape_units(child)) <= 6
+        assert child.lineage["operation"] == "exchange"

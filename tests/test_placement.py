@@ -75,3 +75,5 @@ def test_exchange_rejects_unknown_parts():
 
     with pytest.raises(FameError, match="unknown"):
         exchange(simple_table("t"), [9], simple_chair("c"), [2], "x")
+    with pytest.raises(FameError, match="leave nothing"):
+        exchange(simple_table("t"), [0, 1, 2, 3, 4], simple_chair("c"), [2], "x")

@@ -15,7 +15,7 @@ import statistics
 from pathlib import Path
 
 from ..errors import FameError
-from .matching import THETA, match_shape, scores_artefact
+from .matching import THETA, match_shape, scores_artefact, shape_units
 
 #: The runs of the experiment: name -> (method, width, start parts).
 RUNS = {
@@ -61,7 +61,9 @@ def load_recipes(path) -> list:
     if not isinstance(recipes, list) or not recipes:
         raise FameError("expected a non-empty list under 'hybrids'", path, "hybrids")
     for k, r in enumerate(recipes):
-        for key in ("id", "a", "parts_a", "b", "parts_b", "place"):
+        needed = ["id", "a", "b", "parts_b", "place"]
+        needed.append("replaced" if r.get("place") == "exchange" else "parts_a")
+        for key in needed:
             if key not in r:
                 raise FameError(f"recipe {k} lacks {key!r}", path, f"hybrids/{k}/{key}")
     return recipes
@@ -77,8 +79,10 @@ def make_hybrids(recipes, parents_dir) -> list:
         for key in (r["a"], r["b"]):
             if key not in parents:
                 parents[key] = load_shape(Path(parents_dir) / f"{key}.json")
-        shape = join(parents[r["a"]], r["parts_a"], parents[r["b"]], r["parts_b"], r["id"],
-                     r["place"], r.get("replaced"))
+        a = parents[r["a"]]
+        parts_a = r.get("parts_a") or sorted(set(a.part_ids) - set(r.get("replaced") or []))
+        shape = join(a, parts_a, parents[r["b"]], r["parts_b"], r["id"], r["place"],
+                     r.get("replaced"))
         shape.meta["recipe"] = dict(r)
         out.append(shape)
     return out
@@ -314,3 +318,118 @@ def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
                      title=f"{shape.id}: best partial shape per search", captions=captions)
         written.append(png)
     return written
+
+
+#: Searches compared on random crossover offspring (:func:`offspring_benchmark`).
+OFFSPRING_RUNS = ("combinatorial", "reverse-beam-w2", "simplified", "exact")
+
+
+def exchange_offspring(parents: dict, models, params, count: int, seed: int = 0,
+                       units=(6, 10), log=None):
+    """Random part group exchange offspring of pairs of ``parents``, valid and of a given size.
+
+    Every ordered pair of parents, every part group of the first leaving it and
+    every labeled part group of the second coming in (:mod:`fame.groups`,
+    :func:`fame.compose.exchange`) make the candidates; they are shuffled with
+    ``seed`` and taken in turn while they have ``units[0]`` to ``units[1]``
+    units and are connected and stable, until ``count`` are found.
+
+    Returns
+    -------
+    list of (fame.shape.Shape, ShapeProperties, networkx.Graph)
+    """
+    import itertools
+    import random
+
+    from ..compose import exchange
+    from ..preprocess import contacts, groups
+    from .matching import PartialShapes
+
+    found_contacts = {k: contacts(s, params) for k, s in parents.items()}
+    found_groups = {k: groups(s, found_contacts[k], params)["groups"] for k, s in parents.items()}
+    candidates = [(a, tuple(ga["parts"]), b, tuple(gb["parts"]))
+                  for a, b in itertools.permutations(sorted(parents), 2)
+                  for ga in found_groups[a] for gb in found_groups[b]
+                  if gb["labels"] and set(ga["parts"]) != set(parents[a].part_ids)]
+    random.Random(seed).shuffle(candidates)
+    out = []
+    for k, (a, out_parts, b, in_parts) in enumerate(candidates):
+        if len(out) >= count:
+            break
+        child = exchange(parents[a], out_parts, parents[b], in_parts, f"{a}_{b}_{k}",
+                         found_contacts[a], found_contacts[b])
+        if not units[0] <= len(shape_units(child)) <= units[1]:
+            continue
+        props, graph = analyse(child, params)
+        ps = PartialShapes(child, props, graph, models)
+        if all(ps.valid(ps.full)):
+            out.append((child, props, graph))
+            if log:
+                log(f"offspring {len(out)}/{count}: {child.id}")
+    return out
+
+
+def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: int = 0,
+                        units=(6, 10), log=None) -> dict:
+    """How the fast searches compare with the combinatorial one on random offspring.
+
+    Returns
+    -------
+    dict
+        ``offspring`` (per child: units, and per search s_p, s_m, evaluations,
+        seconds) and ``summary``: the share of children on which reverse beam
+        w = 2 comes within 0.02 of the combinatorial s_p and matches its s_m,
+        mean s_m per search, the median ratios of evaluations and how often the
+        exact search equals the combinatorial optimum.
+    """
+    rows = []
+    for child, props, graph in exchange_offspring(parents, models, params, count, seed, units,
+                                                  log):
+        row = {"id": child.id, "units": len(shape_units(child)),
+               "lineage": {k: child.lineage[k] for k in ("parents", "replaced", "placement")},
+               "methods": {}}
+        for name in OFFSPRING_RUNS:
+            method, width, start = RUNS[name]
+            result, _ = match_shape(child, props, graph, models, method, width, start)
+            row["methods"][name] = {"s_p": result.s_p, "s_m": result.s_m,
+                                    "evaluations": result.evaluations,
+                                    "seconds": round(result.seconds, 4),
+                                    "searched": result.searched,
+                                    "best": result.to_json()["best"]}
+        rows.append(row)
+    return {"format": "fame-offspring-benchmark/1", "seed": seed, "offspring": rows,
+            "summary": offspring_summary(rows)}
+
+
+def offspring_summary(rows) -> dict:
+    """The summary of :func:`offspring_benchmark` (see there)."""
+    if not rows:
+        return {"offspring": 0}
+
+    def m(row, name, key):
+        return row["methods"][name][key]
+
+    def ratio(row, top, bottom):
+        return m(row, top, "evaluations") / max(m(row, bottom, "evaluations"), 1)
+
+    n = len(rows)
+    exact_same = sum(all(m(r, "exact", "best")[c] == m(r, "combinatorial", "best")[c]
+                         for c in m(r, "exact", "searched")) for r in rows)
+    return {
+        "offspring": n,
+        "median_units": statistics.median(r["units"] for r in rows),
+        "reverse_w2_within_0.02_of_combinatorial_s_p": round(sum(
+            m(r, "reverse-beam-w2", "s_p") >= m(r, "combinatorial", "s_p") - 0.02
+            for r in rows) / n, 3),
+        "reverse_w2_same_s_m_as_combinatorial": round(sum(
+            m(r, "reverse-beam-w2", "s_m") == m(r, "combinatorial", "s_m") for r in rows) / n, 3),
+        "s_m_mean": {k: round(statistics.mean(m(r, k, "s_m") for r in rows), 3)
+                     for k in OFFSPRING_RUNS},
+        "reverse_w2_over_combinatorial_evaluations_median": round(statistics.median(
+            ratio(r, "reverse-beam-w2", "combinatorial") for r in rows), 3),
+        "exact_over_reverse_w2_evaluations_median": round(statistics.median(
+            ratio(r, "exact", "reverse-beam-w2") for r in rows), 3),
+        "exact_equals_combinatorial": round(exact_same / n, 3),
+        "seconds_median": {k: round(statistics.median(m(r, k, "seconds") for r in rows), 4)
+                           for k in OFFSPRING_RUNS},
+    }
