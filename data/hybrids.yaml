@@ -1,41 +1,39 @@
-# Two-parent hybrids of the partial-matching experiment (the seed's chapter 5), composed
-# from the default parents (data/parents) until the crossover operator exists.
-# Each: the parts of parent `a` that stay, the parts of parent `b` that join them,
-# and where they go: `beside` (b stands on the floor at +X, slid until it touches a)
-# or `on_top` (b centred over a, lowered until it rests on it). Part ids are the parents'.
+# Multi-functional crossover offspring of data/parents (fame hybrids --seed 0 --count 5):
+# per pair of parents, the first valid offspring of 7-10 units whose combinatorial search finds
+# both parents' categories at >= 0.9.
 hybrids:
-  - id: chair_desk
-    note: a chair (without stretchers) beside a desk's top, drawer unit and legs
-    a: chair
-    parts_a: [0, 1, 2, 3, 4, 7, 8, 9, 10, 11, 12, 13]
-    b: desk
-    parts_b: [0, 1, 8, 9]
-    place: beside
-  - id: desk_shelf
-    note: a desk's top, drawer unit and legs beside a shelf frame with two boards
-    a: desk
-    parts_a: [0, 1, 8, 9]
-    b: shelf
-    parts_b: [1, 2, 3, 5, 6, 7]
-    place: beside
-  - id: shelf_chair
-    note: a shelf frame with one board beside a chair (without stretchers and rail)
-    a: shelf
-    parts_a: [1, 2, 3, 5, 6]
-    b: chair
-    parts_b: [0, 1, 2, 3, 4, 7, 8, 10, 11, 12, 13]
-    place: beside
-  - id: desk_chair
-    note: a chair (without stretchers) standing on a desk's top, drawer unit and legs
-    a: desk
-    parts_a: [0, 1, 8, 9]
-    b: chair
-    parts_b: [0, 1, 2, 3, 4, 7, 8, 9, 10, 11, 12, 13]
-    place: on_top
-  - id: desk_cart
-    note: a desk's top, drawer unit and legs beside a cart without its shelf board
-    a: desk
-    parts_a: [0, 1, 8, 9]
-    b: cart
-    parts_b: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 11, 12, 13, 14, 15]
-    place: beside
+- a: chair
+  b: shelf
+  place: exchange
+  replaced: [8, 9, 12]
+  parts_b: [0, 1, 2, 3, 6]
+  id: chair_shelf_5
+  note: 'exchange, 9 units; combinatorial: chair 1.000, shelf 0.931'
+- a: desk
+  b: cart
+  place: exchange
+  replaced: [2, 3, 5, 6, 7]
+  parts_b: [8, 13, 14, 15]
+  id: desk_cart_42
+  note: 'exchange, 7 units; combinatorial: desk 0.975, cart 0.900'
+- a: desk
+  b: shelf
+  place: exchange
+  replaced: [2, 5]
+  parts_b: [0, 2, 7]
+  id: desk_shelf_267
+  note: 'exchange, 8 units; combinatorial: desk 1.000, shelf 0.906'
+- a: cart
+  b: chair
+  place: exchange
+  replaced: [10, 13]
+  parts_b: [0, 10, 11, 12, 13]
+  id: cart_chair_1122
+  note: 'exchange, 9 units; combinatorial: cart 0.981, chair 0.934'
+- a: chair
+  b: desk
+  place: exchange
+  replaced: [7, 9, 10, 11, 12, 13]
+  parts_b: [0, 1, 8, 9]
+  id: chair_desk_3331
+  note: 'exchange, 7 units; combinatorial: chair 0.938, desk 0.950'

@@ -195,6 +195,36 @@ def cmd_match(args):
     print(json.dumps(artefact, indent=None if args.json else 1))
 
 
+def cmd_hybrids(args):
+    import yaml
+
+    from .atomic import atomic_path
+    from .functionality.experiment import multifunctional_recipes
+    from .functionality.scoring import load_models
+    from .preprocess import PreprocessParams
+    from .shape import load_shape
+
+    paths = sorted(Path(args.parents).glob("*.json"))
+    if len(paths) < 2:
+        raise FameError("expected at least two parent shapes (ID.json)", args.parents)
+    parents = {p.stem: load_shape(p) for p in paths}
+    recipes = multifunctional_recipes(parents, load_models(args.models), PreprocessParams(),
+                                      args.count, args.seed, (args.min_units, args.max_units),
+                                      log=lambda m: print(m, file=sys.stderr))
+    if len(recipes) < args.count:
+        print(f"found {len(recipes)} of {args.count} multi-functional offspring", file=sys.stderr)
+    header = (f"# Multi-functional crossover offspring of {args.parents} (fame hybrids --seed "
+              f"{args.seed} --count {args.count}):\n# per pair of parents, the first valid offspring "
+              f"of {args.min_units}-{args.max_units} units whose combinatorial search finds\n"
+              f"# both parents' categories at >= 0.9.\n")
+    text = header + yaml.safe_dump({"hybrids": recipes}, sort_keys=False, width=100,
+                                   default_flow_style=None)
+    if args.output:
+        with atomic_path(args.output) as tmp:
+            Path(tmp).write_text(text)
+    print(text, end="")
+
+
 def cmd_bench(args):
     from . import bench
 
@@ -309,6 +339,17 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", default=None, help="also write the scores artefact here")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=cmd_match)
+
+    s = sub.add_parser("hybrids", help="recipes of multi-functional crossover offspring for the "
+                                       "partial-matching experiment")
+    s.add_argument("parents", help="folder of parent shapes (ID.json + ID.ply)")
+    s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
+    s.add_argument("--count", type=int, default=5)
+    s.add_argument("--seed", type=int, default=0, help="order in which crossovers are tried")
+    s.add_argument("--min-units", type=int, default=7)
+    s.add_argument("--max-units", type=int, default=10)
+    s.add_argument("-o", "--output", default=None, help="write the recipes (YAML) here")
+    s.set_defaults(func=cmd_hybrids)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd"],

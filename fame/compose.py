@@ -163,6 +163,37 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     return shape
 
 
+def insert(target, donor, incoming, shape_id: str, contacts_donor=None) -> Shape:
+    """Part group insertion: ``incoming`` parts of ``donor`` join the whole ``target``.
+
+    The group goes where its offset to its labeled neighbours in ``donor``
+    matches the offset to the parts of ``target`` with the same labels
+    (:func:`fame.placement.insertion_placement`); it is not rotated.
+
+    Raises
+    ------
+    FameError
+        If ``target`` has none of the labels of the group's neighbours (the
+        insertion is impossible; the crossover drops such a candidate).
+    """
+    from . import placement
+    from .preprocess import PreprocessParams, contacts
+
+    if contacts_donor is None:
+        contacts_donor = contacts(donor, PreprocessParams())
+    vb, fb, pb = _kept(donor, incoming)
+    offsets = placement.context_offsets(donor, incoming, contacts_donor)
+    placed = placement.insertion_placement(vb, offsets, target)
+    if placed is None:
+        raise FameError(f"cannot insert parts {sorted(incoming)} of {donor.id}: {target.id} has "
+                        f"none of their neighbours' labels {sorted(offsets)}", target.id)
+    shape = _assemble(target, target.part_ids, _kept(target, target.part_ids), donor, incoming,
+                      (placed.apply(vb), fb, pb), shape_id, "insertion", [])
+    shape.lineage["placement"] = {"refined": False, "matched_contacts": 0,
+                                  "anchors": placed.matched}
+    return shape
+
+
 def _assemble(a, parts_a, mesh_a, b, parts_b, mesh_b, shape_id, operation, replaced) -> Shape:
     """The hybrid shape of two placed meshes, with its parts, categories and lineage."""
     (va, fa, pa), (vb, fb, pb) = mesh_a, mesh_b

@@ -18,6 +18,10 @@ Part group exchange puts group ``g_in`` of a donor shape in place of group
    matched contact stays farther apart than :data:`PROXIMITY` of the target's
    box diagonal, the initial alignment is kept.
 
+Part group insertion (:func:`insertion_placement`) puts a group where its mean
+offset to its labeled neighbours in the source matches the offset to the
+target's parts with the same labels.
+
 A labeled part whose refined box becomes more than :data:`MAX_ASPECT_CHANGE`
 times longer (or shorter) along y or z relative to x gets that axis's scale
 restored to x's, about its own centre, so functional parts stay recognisable.
@@ -204,3 +208,72 @@ def group_contacts(contacts: dict, group) -> np.ndarray:
               if (pair["parts"][0] in group) != (pair["parts"][1] in group)
               for pt in pair["points"]]
     return np.asarray(points, float).reshape(-1, 3)
+
+
+def context_offsets(shape, group, contacts: dict) -> dict:
+    """Where a group sits relative to its labeled neighbours, per label (insertion's record).
+
+    Parameters
+    ----------
+    shape : fame.shape.Shape
+        The group's source shape.
+    group : iterable of int
+    contacts : dict
+        The shape's contacts artefact (its edges are the relation graph).
+
+    Returns
+    -------
+    dict
+        Label -> ``(offset, size)``: the group's box centre minus the box centre
+        of the adjacent parts with that label, and that box's diagonal.
+    """
+    group = set(group)
+    neighbours = {b if a in group else a for a, b in contacts["graph"]["edges"]
+                  if (a in group) != (b in group)}
+    labels = {}
+    for pid in sorted(neighbours):
+        label = shape.part(pid).label
+        if label is not None:
+            labels.setdefault(label, []).append(pid)
+    centre = np.mean(box(part_vertices(shape, group)), axis=0)
+    out = {}
+    for label, pids in labels.items():
+        lo, hi = box(part_vertices(shape, pids))
+        out[label] = (centre - (lo + hi) / 2, float(np.linalg.norm(hi - lo)))
+    return out
+
+
+def insertion_placement(incoming, offsets: dict, target) -> Placement | None:
+    """Where an inserted group goes in ``target`` (seed 3.2.1, part group insertion).
+
+    For every label of the group's source neighbours that ``target`` also has,
+    the target's parts with that label give an anchor (their box centre) and a
+    size ratio (their box diagonal over the source neighbours'). The group is
+    scaled by the mean ratio (it keeps its size relative to its context; the
+    seed does not say) and its centre goes to the mean of anchor + scaled
+    offset, so that its mean offset to those parts matches the one it had.
+
+    Returns
+    -------
+    Placement or None
+        ``None`` if the target has none of the labels.
+    """
+    anchors = []
+    for label, (offset, size) in offsets.items():
+        pids = [p.id for p in target.parts if p.label == label]
+        if pids:
+            lo, hi = box(part_vertices(target, pids))
+            ratio = float(np.linalg.norm(hi - lo)) / max(size, 1e-12)
+            anchors.append(((lo + hi) / 2, offset, ratio))
+    if not anchors:
+        return None
+    scale = float(np.mean([r for _, _, r in anchors]))
+    centre = np.mean([a + scale * o for a, o, _ in anchors], axis=0)
+    return Placement(np.mean(box(incoming), axis=0), centre, np.full(3, scale), refined=False,
+                     matched=len(anchors))
+
+
+def part_vertices(shape, part_ids) -> np.ndarray:
+    """Vertices of the faces of some parts of a shape."""
+    faces = shape.faces[np.isin(shape.face_part, list(part_ids))]
+    return shape.vertices[np.unique(faces)]

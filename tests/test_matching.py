@@ -225,13 +225,12 @@ def test_every_search_is_well_formed(hybrid, models, method):
 def test_combinatorial_is_the_best_over_connected_stable_subsets(hybrid, models):
     ps = partial_shapes(hybrid, models)
     m = M.combinatorial(ps)
-    for c in models:
-        candidates = [ps.whole[c]["score"]]
-        for units in range(1, (1 << len(ps.units)) - 1):
-            mask = ps.of_units(units)
-            if all(ps.valid(mask)):
-                candidates.append(ps.score(mask, c))
-        assert m.scores[c] in (0.0, max(candidates))
+    masks = [ps.full] + [ps.of_units(u) for u in range(1, (1 << len(ps.units)) - 1)]
+    masks = [mask for mask in masks if all(ps.valid(mask)) or mask == ps.full]
+    for c in models:  # partial shapes that block the category's space count as 0
+        candidates = [ps.score(mask, c) for mask in masks if ps.space_free(mask, c)]
+        assert m.scores[c] == pytest.approx(max(candidates, default=0.0))
+        assert m.space_free[c] == bool(candidates)
     # the chair's best partial shape is the chair
     assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] > 0.9
 
@@ -411,7 +410,7 @@ def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
 
 
 # ---------------------------------------------------------------- random offspring
-def test_offspring_benchmark_searches_valid_exchange_children(models):
+def test_offspring_benchmark_searches_valid_crossover_children(models):
     parents = {"c": simple_chair("c"), "t": simple_table("t")}
     result = experiment.offspring_benchmark(parents, models, PARAMS, count=2, seed=1,
                                             units=(2, 6))
@@ -419,7 +418,7 @@ def test_offspring_benchmark_searches_valid_exchange_children(models):
     assert len(rows) == summary["offspring"] == 2
     for row in rows:
         assert 2 <= row["units"] <= 6
-        assert row["lineage"]["replaced"] and len(row["lineage"]["parents"]) == 2
+        assert row["recipe"]["place"] in ("exchange", "insert") and row["recipe"]["id"] == row["id"]
         assert set(row["methods"]) == set(experiment.OFFSPRING_RUNS)
         comb = row["methods"]["combinatorial"]
         for c in row["methods"]["exact"]["searched"]:
@@ -430,12 +429,16 @@ def test_offspring_benchmark_searches_valid_exchange_children(models):
     assert experiment.offspring_summary([]) == {"offspring": 0}
 
 
-def test_exchange_offspring_are_connected_stable_and_sized(models):
+def test_crossover_offspring_are_connected_stable_and_sized(models):
     parents = {"c": simple_chair("c"), "t": simple_table("t")}
-    found = experiment.exchange_offspring(parents, models, PARAMS, count=3, seed=0, units=(2, 6))
+    recipes, _ = experiment.crossover_candidates(parents, PARAMS)
+    assert {r["place"] for r in recipes} == {"exchange", "insert"}
+    assert len({r["id"] for r in recipes}) == len(recipes)
+    found = experiment.crossover_offspring(parents, models, PARAMS, count=3, seed=0, units=(2, 6))
     assert found
     for child, props, graph in found:
         ps = M.PartialShapes(child, props, graph, models)
         assert ps.valid(ps.full) == (True, True)
         assert 2 <= len(M.shape_units(child)) <= 6
-        assert child.lineage["operation"] == "exchange"
+        assert child.lineage["operation"] in ("exchange", "insertion")
+        assert child.meta["recipe"]["id"] == child.id

@@ -5,7 +5,7 @@ import pytest
 from shapes import simple_chair, simple_table
 
 from fame import placement as pl
-from fame.compose import exchange
+from fame.compose import exchange, insert
 from fame.contacts import relation_graph
 from fame.preprocess import PreprocessParams, contacts
 
@@ -77,3 +77,21 @@ def test_exchange_rejects_unknown_parts():
         exchange(simple_table("t"), [9], simple_chair("c"), [2], "x")
     with pytest.raises(FameError, match="leave nothing"):
         exchange(simple_table("t"), [0, 1, 2, 3, 4], simple_chair("c"), [2], "x")
+
+
+def test_inserted_group_keeps_its_offset_to_the_labeled_neighbours():
+    small, big = simple_table("small"), simple_table("big")
+    big.vertices = big.vertices * 2.0  # every offset and size doubles
+    child = insert(big, small, [1, 2, 3, 4], "big_small", contacts(small, PARAMS))
+    assert child.lineage["operation"] == "insertion" and child.lineage["replaced"] == []
+    assert len(child.parts) == 9
+    big_legs = pl.part_vertices(big, [1, 2, 3, 4])
+    new_legs = pl.part_vertices(child, [6, 7, 8, 9])  # the small table's legs, ids + 5
+    assert np.allclose(pl.box(new_legs), pl.box(big_legs), atol=1e-6)
+
+
+def test_impossible_insertion_is_refused():
+    from fame.errors import FameError
+
+    with pytest.raises(FameError, match="none of their neighbours' labels"):
+        insert(simple_chair("c"), simple_table("t"), [1, 2, 3, 4], "x")

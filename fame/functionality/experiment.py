@@ -62,7 +62,7 @@ def load_recipes(path) -> list:
         raise FameError("expected a non-empty list under 'hybrids'", path, "hybrids")
     for k, r in enumerate(recipes):
         needed = ["id", "a", "b", "parts_b", "place"]
-        needed.append("replaced" if r.get("place") == "exchange" else "parts_a")
+        needed += {"exchange": ["replaced"], "insert": []}.get(r.get("place"), ["parts_a"])
         for key in needed:
             if key not in r:
                 raise FameError(f"recipe {k} lacks {key!r}", path, f"hybrids/{k}/{key}")
@@ -71,21 +71,14 @@ def load_recipes(path) -> list:
 
 def make_hybrids(recipes, parents_dir) -> list:
     """Compose the hybrids of ``recipes`` from the shapes ``parents_dir/ID.json``."""
-    from ..compose import join
     from ..shape import load_shape
 
-    parents, out = {}, []
+    parents = {}
     for r in recipes:
         for key in (r["a"], r["b"]):
             if key not in parents:
                 parents[key] = load_shape(Path(parents_dir) / f"{key}.json")
-        a = parents[r["a"]]
-        parts_a = r.get("parts_a") or sorted(set(a.part_ids) - set(r.get("replaced") or []))
-        shape = join(a, parts_a, parents[r["b"]], r["parts_b"], r["id"], r["place"],
-                     r.get("replaced"))
-        shape.meta["recipe"] = dict(r)
-        out.append(shape)
-    return out
+    return [compose_recipe(r, parents) for r in recipes]
 
 
 def analyse(shape, params):
@@ -324,45 +317,87 @@ def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
 OFFSPRING_RUNS = ("combinatorial", "reverse-beam-w2", "simplified", "exact")
 
 
-def exchange_offspring(parents: dict, models, params, count: int, seed: int = 0,
-                       units=(6, 10), log=None):
-    """Random part group exchange offspring of pairs of ``parents``, valid and of a given size.
+def crossover_candidates(parents: dict, params, seed: int = 0):
+    """Every two-parent crossover of ``parents``, shuffled: their recipes and the contacts.
 
-    Every ordered pair of parents, every part group of the first leaving it and
-    every labeled part group of the second coming in (:mod:`fame.groups`,
-    :func:`fame.compose.exchange`) make the candidates; they are shuffled with
-    ``seed`` and taken in turn while they have ``units[0]`` to ``units[1]``
-    units and are connected and stable, until ``count`` are found.
+    Per ordered pair ``(a, b)``: every part group of ``a`` but the whole shape
+    exchanged for every labeled part group of ``b``, and every labeled group of
+    ``b`` inserted into ``a`` (:mod:`fame.groups`). A recipe is a dict as in
+    ``data/hybrids.yaml`` (``place`` ``exchange`` with ``replaced``, or ``insert``).
+
+    Returns
+    -------
+    recipes : list of dict
+    contacts : dict
+        Parent id -> its contacts artefact.
+    """
+    import itertools
+    import random
+
+    from ..preprocess import contacts, groups
+
+    found_contacts = {k: contacts(s, params) for k, s in parents.items()}
+    found_groups = {k: groups(s, found_contacts[k], params)["groups"] for k, s in parents.items()}
+    recipes = []
+    for a, b in itertools.permutations(sorted(parents), 2):
+        incoming = [g["parts"] for g in found_groups[b] if g["labels"]]
+        for parts_b in incoming:
+            recipes.append({"a": a, "b": b, "place": "insert", "parts_b": parts_b})
+            recipes += [{"a": a, "b": b, "place": "exchange", "replaced": g["parts"],
+                         "parts_b": parts_b} for g in found_groups[a]
+                        if set(g["parts"]) != set(parents[a].part_ids)]
+    random.Random(seed).shuffle(recipes)
+    for k, r in enumerate(recipes):
+        r["id"] = f"{r['a']}_{r['b']}_{k}"
+    return recipes, found_contacts
+
+
+def compose_recipe(recipe, parents: dict, contacts=None):
+    """The hybrid of one recipe (``beside``, ``on_top``, ``exchange`` or ``insert``)."""
+    from ..compose import exchange, insert, join
+
+    a, b = parents[recipe["a"]], parents[recipe["b"]]
+    contacts = contacts or {}
+    if recipe["place"] == "insert":
+        shape = insert(a, b, recipe["parts_b"], recipe["id"], contacts.get(recipe["b"]))
+    elif recipe["place"] == "exchange":
+        shape = exchange(a, recipe["replaced"], b, recipe["parts_b"], recipe["id"],
+                         contacts.get(recipe["a"]), contacts.get(recipe["b"]))
+    else:
+        shape = join(a, recipe["parts_a"], b, recipe["parts_b"], recipe["id"], recipe["place"])
+    shape.meta["recipe"] = dict(recipe)
+    return shape
+
+
+def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0,
+                        units=(6, 10), keep=None, log=None):
+    """Valid crossover offspring of ``parents`` of a given size, in the order of ``seed``.
+
+    Candidates (:func:`crossover_candidates`) are taken in turn while they
+    have ``units[0]`` to ``units[1]`` units, are connected and stable, and pass
+    ``keep(shape, props, graph)`` if given, until ``count`` are found.
+    Impossible insertions are skipped.
 
     Returns
     -------
     list of (fame.shape.Shape, ShapeProperties, networkx.Graph)
     """
-    import itertools
-    import random
-
-    from ..compose import exchange
-    from ..preprocess import contacts, groups
     from .matching import PartialShapes
 
-    found_contacts = {k: contacts(s, params) for k, s in parents.items()}
-    found_groups = {k: groups(s, found_contacts[k], params)["groups"] for k, s in parents.items()}
-    candidates = [(a, tuple(ga["parts"]), b, tuple(gb["parts"]))
-                  for a, b in itertools.permutations(sorted(parents), 2)
-                  for ga in found_groups[a] for gb in found_groups[b]
-                  if gb["labels"] and set(ga["parts"]) != set(parents[a].part_ids)]
-    random.Random(seed).shuffle(candidates)
+    recipes, found_contacts = crossover_candidates(parents, params, seed)
     out = []
-    for k, (a, out_parts, b, in_parts) in enumerate(candidates):
+    for recipe in recipes:
         if len(out) >= count:
             break
-        child = exchange(parents[a], out_parts, parents[b], in_parts, f"{a}_{b}_{k}",
-                         found_contacts[a], found_contacts[b])
+        try:
+            child = compose_recipe(recipe, parents, found_contacts)
+        except FameError:
+            continue  # an insertion whose labels the target lacks
         if not units[0] <= len(shape_units(child)) <= units[1]:
             continue
         props, graph = analyse(child, params)
         ps = PartialShapes(child, props, graph, models)
-        if all(ps.valid(ps.full)):
+        if all(ps.valid(ps.full)) and (keep is None or keep(child, props, graph)):
             out.append((child, props, graph))
             if log:
                 log(f"offspring {len(out)}/{count}: {child.id}")
@@ -371,7 +406,7 @@ def exchange_offspring(parents: dict, models, params, count: int, seed: int = 0,
 
 def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: int = 0,
                         units=(6, 10), log=None) -> dict:
-    """How the fast searches compare with the combinatorial one on random offspring.
+    """How the fast searches compare with the combinatorial one on random crossover offspring.
 
     Returns
     -------
@@ -383,10 +418,10 @@ def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: in
         exact search equals the combinatorial optimum.
     """
     rows = []
-    for child, props, graph in exchange_offspring(parents, models, params, count, seed, units,
-                                                  log):
+    for child, props, graph in crossover_offspring(parents, models, params, count, seed, units,
+                                                   log=log):
         row = {"id": child.id, "units": len(shape_units(child)),
-               "lineage": {k: child.lineage[k] for k in ("parents", "replaced", "placement")},
+               "recipe": child.meta["recipe"],
                "methods": {}}
         for name in OFFSPRING_RUNS:
             method, width, start = RUNS[name]
@@ -433,3 +468,47 @@ def offspring_summary(rows) -> dict:
         "seconds_median": {k: round(statistics.median(m(r, k, "seconds") for r in rows), 4)
                            for k in OFFSPRING_RUNS},
     }
+
+
+def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed: int = 0,
+                            units=(7, 10), log=None) -> list:
+    """Recipes of crossover offspring that serve both parents' categories, one per pair.
+
+    The seed's experiment took five multi-functional offspring of its
+    evolution; this takes, in the order of :func:`crossover_candidates` with
+    ``seed``, the first valid offspring of ``units`` units of each unordered
+    pair of parents in which the combinatorial search finds both parents'
+    categories at or above ``THETA``, until ``count`` are found.
+
+    Returns
+    -------
+    list of dict
+        Recipes as in ``data/hybrids.yaml``, each with a ``note`` giving the
+        combinatorial scores that chose it.
+    """
+    from .matching import PartialShapes, combinatorial
+
+    taken, notes = set(), {}
+
+    def both_categories(child, props, graph):
+        pair = frozenset(child.lineage["parents"])
+        if pair in taken:
+            return False
+        ps = PartialShapes(child, props, graph, models)
+        cats = [c for cs in child.lineage["parent_categories"].values() for c in cs if c in models]
+        result = combinatorial(ps, cats)
+        if not cats or any(result.scores[c] < THETA for c in cats):
+            return False
+        taken.add(pair)
+        notes[child.id] = "combinatorial: " + ", ".join(
+            f"{c} {result.scores[c]:.3f}" for c in cats)
+        return True
+
+    found = crossover_offspring(parents, models, params, count, seed, units, both_categories, log)
+    recipes = []
+    for child, _, _ in found:
+        recipe = {k: v for k, v in child.meta["recipe"].items()}
+        recipe["note"] = f"{child.lineage['operation']}, {len(shape_units(child))} units; " \
+                         f"{notes[child.id]}"
+        recipes.append(recipe)
+    return recipes

@@ -21,9 +21,19 @@ Common rules (Algorithms 2-4 of the seed):
   categories: the shape's parents' categories (``lineage.parent_categories``,
   else the shape's ``categories``, else every category), minus those whose
   whole-shape score already reaches ``THETA``; a beam search stops a category
-  as soon as a partial shape reaches ``THETA``. Other categories keep their
-  whole-shape score.
-* A category whose functional space the whole shape blocks scores 0.
+  as soon as a partial shape reaches ``THETA`` (with its space free). Other
+  categories keep their whole-shape score.
+* **Functional space** (:meth:`PartialShapes.space_free`): a partial shape counts
+  for a category only if the category's functional spaces, located on it, are
+  free of every point of the whole shape (other parts may block a seat). A
+  partial shape that fails scores 0 for the category, so every search returns,
+  per category, the best partial shape it saw whose space is free, and 0 if it
+  saw none; the whole shape does not serve a category whose space it blocks, so
+  that category is searched even at or above ``THETA``. (The seed zeroes the
+  category when the whole shape lacks the space; testing each partial shape
+  instead keeps the combinatorial search an optimum that the exact search can
+  match and that a search cannot miss by finding a blocked partial shape first.)
+  The beam's heuristic stays the plain score.
 * ``s_p`` is the maximum of the category scores and ``s_m`` the number of
   categories at or above ``THETA``.
 
@@ -242,10 +252,10 @@ class PartialShapes:
         return score
 
     def space_free(self, mask: int, category: str) -> bool:
-        """Whether the whole shape leaves free the functional spaces of a category.
+        """Whether the whole shape leaves free the functional spaces of a category
+        as a partial shape places them (memoised).
 
-        The proto-patches are located on the partial shape ``mask`` (the best
-        match of the category, where they sit where they should) and their
+        The proto-patches are located on the partial shape ``mask`` and their
         spaces are tested against every point of the whole shape, so parts
         outside the partial shape that block, say, the seat count.
         """
@@ -272,10 +282,11 @@ class PartialShapes:
                 > (scores[category], self.raw(best[category], category)))
 
     def consider(self, mask: int, categories, scores: dict, best: dict) -> None:
-        """Score a partial shape for some categories (together); keep it where it beats the best."""
+        """Score a partial shape for some categories (together); keep it where it beats the
+        best and leaves the category's functional space free (:meth:`space_free`)."""
         self.raws(mask, categories)
         for c in categories:
-            if self.beats(mask, c, scores, best):
+            if self.beats(mask, c, scores, best) and self.space_free(mask, c):
                 scores[c], best[c] = self.score(mask, c), mask
 
     # ------------------------------------------------------------ results
@@ -285,25 +296,29 @@ class PartialShapes:
                 "stable": self.valid(mask)[1]}
 
     def start(self):
-        """Whole-shape scores and best entries, and a search's bookkeeping start."""
-        scores = {c: w["score"] for c, w in self.whole.items()}
-        best = {c: self.full for c in self.models}
-        return scores, best, (self.category_evaluations, time.perf_counter())
+        """The searches' starting point: the whole shape's scores, 0 where it blocks a
+        category's functional space; best entries; the bookkeeping start."""
+        mark = (self.category_evaluations, time.perf_counter())
+        scores = {c: w["score"] if self.space_free(self.full, c) else 0.0
+                  for c, w in self.whole.items()}
+        return scores, {c: self.full for c in self.models}, mark
 
     def finish(self, method, params, scores, best, searched, visited, mark) -> Match:
-        """Apply the functional-space rule and package a :class:`Match`."""
+        """Package a search's result as a :class:`Match`."""
         evaluations_at, started = mark
         space = {c: self.space_free(best[c], c) for c in self.models}
-        final = {c: (s if space[c] else 0.0) for c, s in scores.items()}
-        return Match(method, params, final,
-                     {c: self.entry(best[c], scores[c]) for c in self.models}, list(searched),
+        return Match(method, params, dict(scores),
+                     {c: self.entry(best[c], scores[c] if space[c] else self.score(best[c], c))
+                      for c in self.models}, list(searched),
                      len(visited | {self.full}), self.category_evaluations - evaluations_at,
                      time.perf_counter() - started, space)
 
     def to_search(self, categories=None) -> list:
-        """Searched categories (see :func:`searched_categories`) still below ``THETA``."""
+        """Searched categories (see :func:`searched_categories`) that the whole shape does
+        not already serve: below ``THETA``, or with their functional space blocked."""
         wanted = searched_categories(self.shape, self.models, categories)
-        return [c for c in wanted if self.whole[c]["score"] < THETA]
+        return [c for c in wanted
+                if self.whole[c]["score"] < THETA or not self.space_free(self.full, c)]
 
 
 # ---------------------------------------------------------------- searches
@@ -382,7 +397,7 @@ def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: i
                     visited.add(mask)
                     opened.append((s, ps.raw(mask, f), succ))
                     closed.add(succ)
-                    if s > scores[f]:
+                    if s > scores[f] and ps.space_free(mask, f):
                         scores[f], best[f] = s, mask
                     if scores[f] >= THETA:
                         break
