@@ -128,7 +128,7 @@ def test_cli_sheet_gallery(two_shapes, tmp_path, capsys):
         save_shape(s, tmp_path / "shapes" / f"{s.id}.json")
         full = {"format": "fame-scores/1", "id": s.id, "method": "exact", "params": {},
                 "theta": 0.9, "parts": len(s.parts), "units": [[p] for p in s.part_ids],
-                "validity": {"connected": True, "stable": True}, "searched": [],
+                "validity": {"connected": True, "stable": True}, "relevant": [], "searched": [],
                 "categories": {}, "s_p": s_p, "s_m": s_m, "evaluations": 1,
                 "category_evaluations": 1, "seconds": 0.1}
         write_json(tmp_path / "scores" / f"{s.id}.json", full)

@@ -208,8 +208,9 @@ def test_every_search_is_well_formed(hybrid, models, method):
     ps = partial_shapes(hybrid, models)
     m = M.match(ps, method)
     assert set(m.scores) == set(models) and set(m.best) == set(models)
-    assert m.s_p == max(m.scores.values())
-    assert m.s_m == sum(s >= M.THETA for s in m.scores.values())
+    assert m.relevant == M.searched_categories(ps.shape, models) == ["chair", "table"]
+    assert m.s_p == max(m.scores[c] for c in m.relevant)
+    assert m.s_m == sum(m.scores[c] >= M.THETA for c in m.relevant)
     assert 1 <= m.evaluations <= 2 ** len(ps.units)
     for c, best in m.best.items():
         mask = ps.validity.mask(best["parts"])

@@ -153,5 +153,5 @@ def exact(ps, categories=None):
             visited.add(mask)
             ps.consider(mask, searched, scores, best)
     match = ps.finish("exact", {"bounded": len(pool), "pruned": len(pool) - len(visited)},
-                      scores, best, searched, visited, mark)
+                      scores, best, searched, visited, mark, categories)
     return match

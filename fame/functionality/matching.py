@@ -35,7 +35,11 @@ Common rules (Algorithms 2-4 of the seed):
   match and that a search cannot miss by finding a blocked partial shape first.)
   The beam's heuristic stays the plain score.
 * ``s_p`` is the maximum of the category scores and ``s_m`` the number of
-  categories at or above ``THETA``.
+  categories at or above ``THETA``, both over the shape's *relevant* categories:
+  the parents' (else the shape's own, else all; or those asked for), as the
+  thesis evaluates an offspring with the models of the categories it inherits
+  (3.1.3) and counts the parents' functions in s_m (5.2.4). Every category's
+  score is still reported.
 
 Scores of partial shapes are memoised in the *visited* table keyed by the
 subset's bitmask, shared by all categories and searches of one
@@ -122,16 +126,20 @@ class Match:
     category_evaluations: int
     seconds: float
     space_free: dict = field(default_factory=dict)
+    relevant: list = field(default_factory=list)
+
+    def _relevant_scores(self) -> list:
+        return [self.scores[c] for c in (self.relevant or self.scores)]
 
     @property
     def s_p(self) -> float:
-        """Functional plausibility: the highest category score."""
-        return max(self.scores.values()) if self.scores else 0.0
+        """Functional plausibility: the highest score of the relevant categories."""
+        return max(self._relevant_scores(), default=0.0)
 
     @property
     def s_m(self) -> int:
-        """Multi-functionality: the number of categories scoring at least ``THETA``."""
-        return sum(s >= THETA for s in self.scores.values())
+        """Multi-functionality: the relevant categories scoring at least ``THETA``."""
+        return sum(s >= THETA for s in self._relevant_scores())
 
     def to_json(self) -> dict:
         """The method-level summary of the experiment tables.
@@ -303,15 +311,18 @@ class PartialShapes:
                   for c, w in self.whole.items()}
         return scores, {c: self.full for c in self.models}, mark
 
-    def finish(self, method, params, scores, best, searched, visited, mark) -> Match:
-        """Package a search's result as a :class:`Match`."""
+    def finish(self, method, params, scores, best, searched, visited, mark,
+               categories=None) -> Match:
+        """Package a search's result as a :class:`Match` (``categories`` as the search got
+        them: they, else the shape's own, are the relevant ones of s_p and s_m)."""
         evaluations_at, started = mark
         space = {c: self.space_free(best[c], c) for c in self.models}
         return Match(method, params, dict(scores),
                      {c: self.entry(best[c], scores[c] if space[c] else self.score(best[c], c))
                       for c in self.models}, list(searched),
                      len(visited | {self.full}), self.category_evaluations - evaluations_at,
-                     time.perf_counter() - started, space)
+                     time.perf_counter() - started, space,
+                     searched_categories(self.shape, self.models, categories))
 
     def to_search(self, categories=None) -> list:
         """Searched categories (see :func:`searched_categories`) that the whole shape does
@@ -352,7 +363,7 @@ def combinatorial(ps: PartialShapes, categories=None) -> Match:
         ps.shape, ps.models, categories)
     for mask in pool:
         ps.consider(mask, wanted, scores, best)
-    return ps.finish("combinatorial", {}, scores, best, wanted, set(pool), mark)
+    return ps.finish("combinatorial", {}, scores, best, wanted, set(pool), mark, categories)
 
 
 def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: int = 3,
@@ -407,7 +418,7 @@ def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: i
             frontier = [u for _, _, u in opened[:width]]
     name = "reverse-beam" if reverse else "forward-beam"
     params = {"width": width} if reverse else {"width": width, "start_parts": start_units}
-    return ps.finish(name, params, scores, best, searched, visited, mark)
+    return ps.finish(name, params, scores, best, searched, visited, mark, categories)
 
 
 def parent_masks(ps: PartialShapes) -> list:
@@ -435,7 +446,7 @@ def simplified(ps: PartialShapes, categories=None) -> Match:
     visited = {m for m in parent_masks(ps) if m != ps.full and all(ps.valid(m))}
     for mask in sorted(visited):
         ps.consider(mask, wanted, scores, best)
-    return ps.finish("simplified", {}, scores, best, wanted, visited, mark)
+    return ps.finish("simplified", {}, scores, best, wanted, visited, mark, categories)
 
 
 def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
@@ -488,7 +499,7 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
     return {"format": "fame-scores/1", "id": ps.shape.id, "method": result.method,
             "params": result.params, "theta": THETA, "parts": len(ps.shape.parts),
             "units": [list(u) for u in ps.units], "validity": ps.validity.report(),
-            "searched": result.searched, "categories": categories,
+            "relevant": result.relevant, "searched": result.searched, "categories": categories,
             "s_p": round(result.s_p, 5), "s_m": result.s_m,
             "evaluations": result.evaluations,
             "category_evaluations": result.category_evaluations,
