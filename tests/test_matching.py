@@ -443,3 +443,19 @@ def test_crossover_offspring_are_connected_stable_and_sized(models):
         assert 2 <= len(M.shape_units(child)) <= 6
         assert child.lineage["operation"] in ("exchange", "insertion")
         assert child.meta["recipe"]["id"] == child.id
+
+
+def test_cli_hybrids_writes_multifunctional_recipes(saved, models, capsys, tmp_path):
+    save_shape(simple_chair("c"), tmp_path / "c.json")
+    code, _, err = run(capsys, "hybrids", tmp_path, "--models", saved / "models")
+    assert code == 1 and "at least two parent shapes" in err
+    save_shape(simple_table("t"), tmp_path / "t.json")
+    out_file = tmp_path / "h.yaml"
+    code, out, err = run(capsys, "hybrids", tmp_path, "--models", saved / "models", "--count", "1",
+                         "--min-units", "2", "--max-units", "8", "-o", out_file)
+    assert code == 0 and out == out_file.read_text() and "offspring 1/1" in err
+    recipes = experiment.load_recipes(out_file)
+    assert len(recipes) == 1 and recipes[0]["place"] in ("exchange", "insert")
+    child = experiment.make_hybrids(recipes, tmp_path)[0]
+    result = M.combinatorial(M.PartialShapes(child, *analysed(child), models))
+    assert result.relevant == ["chair", "table"] and result.s_m == 2  # both parents served

@@ -370,13 +370,14 @@ def compose_recipe(recipe, parents: dict, contacts=None):
 
 
 def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0,
-                        units=(6, 10), keep=None, log=None):
+                        units=(6, 10), keep=None, log=None, wanted=None):
     """Valid crossover offspring of ``parents`` of a given size, in the order of ``seed``.
 
     Candidates (:func:`crossover_candidates`) are taken in turn while they
     have ``units[0]`` to ``units[1]`` units, are connected and stable, and pass
     ``keep(shape, props, graph)`` if given, until ``count`` are found.
-    Impossible insertions are skipped.
+    Impossible insertions are skipped, and so are recipes that fail
+    ``wanted(recipe)`` if given (before anything is composed).
 
     Returns
     -------
@@ -389,6 +390,8 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
     for recipe in recipes:
         if len(out) >= count:
             break
+        if wanted is not None and not wanted(recipe):
+            continue
         try:
             child = compose_recipe(recipe, parents, found_contacts)
         except FameError:
@@ -490,24 +493,25 @@ def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed:
 
     taken, notes = set(), {}
 
+    def new_pair(recipe):
+        return frozenset((recipe["a"], recipe["b"])) not in taken
+
     def both_categories(child, props, graph):
-        pair = frozenset(child.lineage["parents"])
-        if pair in taken:
-            return False
         ps = PartialShapes(child, props, graph, models)
         cats = [c for cs in child.lineage["parent_categories"].values() for c in cs if c in models]
         result = combinatorial(ps, cats)
         if not cats or any(result.scores[c] < THETA for c in cats):
             return False
-        taken.add(pair)
+        taken.add(frozenset(child.lineage["parents"]))
         notes[child.id] = "combinatorial: " + ", ".join(
             f"{c} {result.scores[c]:.3f}" for c in cats)
         return True
 
-    found = crossover_offspring(parents, models, params, count, seed, units, both_categories, log)
+    found = crossover_offspring(parents, models, params, count, seed, units, both_categories, log,
+                                new_pair)
     recipes = []
     for child, _, _ in found:
-        recipe = {k: v for k, v in child.meta["recipe"].items()}
+        recipe = dict(child.meta["recipe"])
         recipe["note"] = f"{child.lineage['operation']}, {len(shape_units(child))} units; " \
                          f"{notes[child.id]}"
         recipes.append(recipe)
