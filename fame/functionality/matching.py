@@ -178,6 +178,7 @@ class PartialShapes:
         self.unit_masks = [self.validity.mask(u) for u in self.units]
         self.full = self.validity.full
         self._raw, self._valid, self._features, self._space, self._banks = {}, {}, {}, {}, {}
+        self._fields, self._whole_fields = (None, None, {}), {}
         self.category_evaluations = 0
         self.whole = self._whole()
 
@@ -238,12 +239,21 @@ class PartialShapes:
         return self._banks[key]
 
     def raws(self, mask: int, categories) -> dict:
-        """Raw scores of a partial shape for some categories (memoised, refined together)."""
+        """Raw scores of a partial shape for some categories (memoised, refined together).
+
+        The weight fields of the latest partial shape (and of the whole shape)
+        are kept for :meth:`space_free`, which usually asks right after.
+        """
         missing = [c for c in categories if (mask, c) not in self._raw]
         if missing:
-            _, _, prep = self.prepared(mask)
+            _, points, prep = self.prepared(mask)
+            if mask != self._fields[0]:
+                self._fields = (mask, points, {})
             for c, ev in zip(missing, self.bank(missing).evaluate(prep)):
                 self._raw[mask, c] = ev.score
+                self._fields[2][c] = ev.W
+                if mask == self.full:
+                    self._whole_fields[c] = ev.W
             self.category_evaluations += len(missing)
         return {c: self._raw[mask, c] for c in categories}
 
@@ -269,9 +279,15 @@ class PartialShapes:
         """
         key = (mask, category)
         if key not in self._space:
-            ev, points = self.evaluate(mask, category)
+            if mask == self.full and category in self._whole_fields:
+                W, points = self._whole_fields[category], self.props.points
+            elif mask == self._fields[0] and category in self._fields[2]:
+                W, points = self._fields[2][category], self._fields[1]
+            else:
+                ev, points = self.evaluate(mask, category)
+                W = ev.W
             model = self.models[category]
-            self._space[key] = all(model.space_free(ev.W, points, self.props.points))
+            self._space[key] = all(model.space_free(W, points, self.props.points))
         return self._space[key]
 
     def _whole(self) -> dict:
