@@ -1,10 +1,11 @@
-"""Composing a two-parent hybrid from parts of two shapes.
+"""Composing two-parent hybrids from parts of two shapes: the crossover operators.
 
-Until the crossover operator exists, the hybrids of the partial-matching
-experiment are put together here: the chosen parts of shape ``a`` stay where
-they are, the chosen parts of ``b`` are placed beside ``a`` or on top of it and
-slid until they touch, and the hybrid records in its ``lineage`` which parts
-came from which parent (what the simplified search reads).
+:func:`exchange` (part group exchange) and :func:`insert` (part group
+insertion) are the thesis's crossover operations (3.2.1), placed by
+:mod:`fame.placement`; :func:`join` also puts one shape's parts beside or on
+top of another's, slid until they touch. Every hybrid records in its
+``lineage`` the parents, their categories, the operation and which parts came
+from which parent (what the simplified search reads).
 """
 
 from __future__ import annotations

@@ -1,12 +1,15 @@
 """The partial-matching experiment of the seed's chapter 5, on our own hybrids.
 
-Five two-parent hybrids are composed from the default parents
-(``data/hybrids.yaml``, :func:`fame.compose.join`), and every search is run on
-each, several times: the combinatorial search, reverse beam with ``w = 1, 2,
-3``, forward beam with ``n_parts = 1, 2, 3`` (``w = 2``), the simplified search
-and the exact search. The result (:func:`run`) is the JSON behind the analogues
-of the seed's tables 5.1 to 5.9 (:func:`tables_markdown`) and a summary of the
-issue's targets; :func:`render_sheets` draws the best partial shapes.
+Five two-parent crossover offspring of the default parents
+(``data/hybrids.yaml``, chosen by :func:`multifunctional_recipes`, composed by
+:func:`compose_recipe`) are searched, each several times: the combinatorial
+search, reverse beam with ``w = 1, 2, 3``, forward beam with ``n_parts = 1, 2,
+3`` (``w = 2``), the simplified search and the exact search. The result
+(:func:`run`) is the JSON behind the analogues of the seed's tables 5.1 to 5.9
+(:func:`tables_markdown`) and a summary of its targets;
+:func:`render_sheets` draws the best partial shapes. :func:`offspring_benchmark`
+runs the fast searches against the combinatorial one on random crossover
+offspring (:func:`crossover_offspring`).
 """
 
 from __future__ import annotations
@@ -121,7 +124,7 @@ def run_shape(shape, models, params, repeats: int = 3, runs=None, artefacts=None
 
 
 def summary(shapes) -> dict:
-    """The issue's targets, measured on the experiment's shapes."""
+    """The comparison's targets, measured on the experiment's shapes."""
     def meth(s, name):
         return s["methods"][name]
 
