@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -171,7 +172,7 @@ def bench_offspring(count: int = 30, models_dir="results/models", parents="data/
 
     shapes = {p.stem: load_shape(p) for p in sorted(Path(parents).glob("*.json"))}
     return experiment.offspring_benchmark(shapes, load_models(models_dir), PreprocessParams(),
-                                          count, seed)
+                                          count, seed, log=lambda m: print(m, file=sys.stderr))
 
 
 def dense_shape(faces: int = 20_000):

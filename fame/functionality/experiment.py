@@ -316,6 +316,8 @@ def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
     return written
 
 
+#: Crossover candidates between two progress lines of :func:`crossover_offspring`.
+PROGRESS_EVERY = 250
 #: Searches compared on random crossover offspring (:func:`offspring_benchmark`).
 OFFSPRING_RUNS = ("combinatorial", "reverse-beam-w2", "simplified", "exact")
 
@@ -390,9 +392,11 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
 
     recipes, found_contacts = crossover_candidates(parents, params, seed)
     out = []
-    for recipe in recipes:
+    for tried, recipe in enumerate(recipes):
         if len(out) >= count:
             break
+        if log and tried and tried % PROGRESS_EVERY == 0:
+            log(f"tried {tried} of {len(recipes)} crossovers, kept {len(out)}")
         if wanted is not None and not wanted(recipe):
             continue
         try:
