@@ -63,23 +63,20 @@ def slide_to_contact(a_points, b_points, cell, axis=0) -> float:
     return -float(min(gaps))
 
 
-#: Where the second shape's parts go: beside the first (+X), on top of it, or
-#: in place of the first shape's parts that the hybrid leaves out.
-PLACEMENTS = ("beside", "on_top", "exchange")
+#: Where :func:`join` puts the second shape's parts: beside the first (+X) or on top of it.
+PLACEMENTS = ("beside", "on_top")
 
 
-def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=None,
-         contacts_a=None, contacts_b=None) -> Shape:
-    """A hybrid of ``parts_a`` of shape ``a`` and ``parts_b`` of shape ``b``.
+def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside") -> Shape:
+    """A hybrid of ``parts_a`` of shape ``a`` and ``parts_b`` of shape ``b``, side by side.
 
     ``place="beside"``: ``b``'s parts stand on the floor, centred on ``a`` in
     Y, slid along -X until they touch ``a``. ``place="on_top"``: they are
-    centred over ``a`` and lowered until they rest on it. ``place="exchange"``:
-    they take the place of ``replaced``, the parts of ``a`` left out of
-    ``parts_a``, by the crossover's placement (:func:`exchange`). Part ids of
-    ``b`` are shifted past those of ``a``; symmetry groups are prefixed by the
-    parent's id; the lineage records the parents, their categories and which
-    hybrid parts each gave.
+    centred over ``a`` and lowered until they rest on it. Part ids of ``b`` are
+    shifted past those of ``a``; symmetry groups are prefixed by the parent's
+    id; the lineage records the parents, their categories and which hybrid
+    parts each gave. (The crossover's placements are :func:`exchange` and
+    :func:`insert`.)
 
     Raises
     ------
@@ -88,12 +85,6 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=
     """
     if place not in PLACEMENTS:
         raise FameError(f"unknown placement {place!r}; choose from {', '.join(PLACEMENTS)}")
-    if place == "exchange":
-        if not replaced or set(replaced) & set(parts_a) or set(replaced) - set(a.part_ids):
-            raise FameError(f"exchange needs replaced parts of {a.id} outside {sorted(parts_a)}, "
-                            f"got {replaced}", a.id)
-        return exchange(a, replaced, b, parts_b, shape_id, contacts_a, contacts_b,
-                        keep=parts_a)
     va, fa, pa = _kept(a, parts_a)
     vb, fb, pb = _kept(b, parts_b)
     centre_a = (va.min(axis=0) + va.max(axis=0)) / 2
@@ -111,7 +102,7 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside", replaced=
 
 
 def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=None,
-             contacts_donor=None, keep=None) -> Shape:
+             contacts_donor=None) -> Shape:
     """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
 
     The incoming group is placed by :mod:`fame.placement` (box alignment, then
@@ -124,20 +115,25 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
         Part ids of the group leaving ``target`` and of the group coming from ``donor``.
     contacts_target, contacts_donor : dict, optional
         Their contacts artefacts (computed with the default parameters if not given).
-    keep : iterable of int, optional
-        Parts of ``target`` that stay (default: all but ``outgoing``).
 
     Returns
     -------
     fame.shape.Shape
         The offspring; ``lineage.placement`` records whether the refinement held
         and how many contact pairs it matched.
+
+    Raises
+    ------
+    FameError
+        If no part leaves, every part would leave, or a part id is unknown.
     """
     from . import placement
     from .preprocess import PreprocessParams, contacts
 
     outgoing = sorted(set(outgoing))
-    keep = sorted(set(target.part_ids) - set(outgoing)) if keep is None else sorted(keep)
+    keep = sorted(set(target.part_ids) - set(outgoing))
+    if not outgoing:
+        raise FameError("an exchange needs parts to replace", target.id)
     if not keep:
         raise FameError(f"exchanging parts {outgoing} would leave nothing of {target.id}",
                         target.id)

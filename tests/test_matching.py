@@ -11,7 +11,7 @@ import pytest
 from shapes import simple_chair, simple_table
 
 from cli import run
-from fame.compose import join
+from fame.compose import exchange, join
 from fame.contacts import relation_graph
 from fame.errors import FameError
 from fame.functionality import experiment
@@ -127,16 +127,16 @@ def test_join_a_shape_to_itself_keeps_both_part_sets():
     assert [2, 3, 4, 5] in M.shape_units(shape) and [8, 9, 10, 11] in M.shape_units(shape)
 
 
-def test_join_exchange_and_bad_requests():
+def test_join_and_exchange_refuse_bad_requests():
     table = simple_table("t")
-    shape = join(table, [0], simple_chair("c"), [2, 3, 4, 5], "legs", "exchange", [1, 2, 3, 4])
+    shape = exchange(table, [1, 2, 3, 4], simple_chair("c"), [2, 3, 4, 5], "legs")
     assert shape.lineage["replaced"] == [1, 2, 3, 4] and len(shape.parts) == 5
     with pytest.raises(FameError, match="unknown"):
         join(table, [0, 9], simple_chair(), [0], "x")
     with pytest.raises(FameError, match="placement"):
-        join(table, [0], simple_chair(), [0], "x", "under")
-    with pytest.raises(FameError, match="exchange needs"):
         join(table, [0], simple_chair(), [0], "x", "exchange")
+    with pytest.raises(FameError, match="needs parts to replace"):
+        exchange(table, [], simple_chair(), [0], "x")
 
 
 # ---------------------------------------------------------------- model bank
@@ -377,6 +377,9 @@ def test_recipes_are_checked(tmp_path):
         experiment.load_recipes(tmp_path / "r.yaml")
     (tmp_path / "r.yaml").write_text("hybrids:\n  - {id: y, a: c, b: d, parts_b: [1], place: exchange}\n")
     with pytest.raises(FameError, match="recipe 0 lacks 'replaced'"):
+        experiment.load_recipes(tmp_path / "r.yaml")
+    (tmp_path / "r.yaml").write_text("hybrids:\n  - {id: y, a: c, b: d, parts_b: [1], place: under}\n")
+    with pytest.raises(FameError, match="place 'under'; choose from exchange, insert, beside"):
         experiment.load_recipes(tmp_path / "r.yaml")
     with pytest.raises(FameError, match="not found"):
         experiment.load_recipes(tmp_path / "missing.yaml")

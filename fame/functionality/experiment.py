@@ -46,6 +46,12 @@ TABLES = [
 ]
 
 
+#: How a recipe puts its hybrid together, and the part lists each way needs
+#: besides ``parts_b`` (see :func:`compose_recipe`).
+RECIPE_PLACES = {"exchange": ["replaced"], "insert": [], "beside": ["parts_a"],
+                 "on_top": ["parts_a"]}
+
+
 def load_recipes(path) -> list:
     """The hybrid recipes of a YAML file (see ``data/hybrids.yaml``).
 
@@ -64,11 +70,12 @@ def load_recipes(path) -> list:
     if not isinstance(recipes, list) or not recipes:
         raise FameError("expected a non-empty list under 'hybrids'", path, "hybrids")
     for k, r in enumerate(recipes):
-        needed = ["id", "a", "b", "parts_b", "place"]
-        needed += {"exchange": ["replaced"], "insert": []}.get(r.get("place"), ["parts_a"])
-        for key in needed:
+        for key in ["id", "a", "b", "parts_b", "place"] + RECIPE_PLACES.get(r.get("place"), []):
             if key not in r:
                 raise FameError(f"recipe {k} lacks {key!r}", path, f"hybrids/{k}/{key}")
+        if r["place"] not in RECIPE_PLACES:
+            raise FameError(f"recipe {k} has place {r['place']!r}; choose from "
+                            f"{', '.join(RECIPE_PLACES)}", path, f"hybrids/{k}/place")
     return recipes
 
 
