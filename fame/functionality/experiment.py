@@ -387,7 +387,8 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
 
     Candidates (:func:`crossover_candidates`) are taken in turn while they
     have ``units[0]`` to ``units[1]`` units, are connected and stable, and pass
-    ``keep(shape, props, graph)`` if given, until ``count`` are found.
+    ``keep(partial_shapes)`` (their :class:`~.matching.PartialShapes`) if
+    given, until ``count`` are found.
     Impossible insertions are skipped, and so are recipes that fail
     ``wanted(recipe)`` if given (before anything is composed).
 
@@ -414,7 +415,7 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
             continue
         props, graph = analyse(child, params)
         ps = PartialShapes(child, props, graph, models)
-        if all(ps.valid(ps.full)) and (keep is None or keep(child, props, graph)):
+        if all(ps.valid(ps.full)) and (keep is None or keep(ps)):
             out.append((child, props, graph))
             if log:
                 log(f"offspring {len(out)}/{count}: {child.id}")
@@ -503,18 +504,20 @@ def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed:
         Recipes as in ``data/hybrids.yaml``, each with a ``note`` giving the
         combinatorial scores that chose it.
     """
-    from .matching import PartialShapes, combinatorial
+    from .matching import combinatorial
 
     taken, notes = set(), {}
 
     def new_pair(recipe):
         return frozenset((recipe["a"], recipe["b"])) not in taken
 
-    def both_categories(child, props, graph):
-        ps = PartialShapes(child, props, graph, models)
+    def both_categories(ps):
+        child = ps.shape
         cats = [c for cs in child.lineage["parent_categories"].values() for c in cs if c in models]
+        if not cats:
+            return False
         result = combinatorial(ps, cats)
-        if not cats or any(result.scores[c] < THETA for c in cats):
+        if any(result.scores[c] < THETA for c in cats):
             return False
         taken.add(frozenset(child.lineage["parents"]))
         notes[child.id] = "combinatorial: " + ", ".join(
