@@ -241,7 +241,8 @@ def test_exact_equals_combinatorial_with_fewer_evaluations(hybrid, models):
     exact = M.match(partial_shapes(hybrid, models), "exact")
     assert exact.searched == ["chair", "table"]
     for c in exact.searched:
-        assert exact.scores[c] == comb.scores[c] and exact.best[c] == comb.best[c]
+        assert exact.scores[c] == comb.scores[c]
+    assert (exact.s_p, exact.s_m) == (comb.s_p, comb.s_m)
     assert exact.evaluations <= comb.evaluations
     assert exact.params["bounded"] == comb.evaluations - 1  # every connected, stable proper subset
 
@@ -251,6 +252,17 @@ def test_reverse_beam_finds_the_chair_and_stops_at_theta(hybrid, models):
     assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] >= M.THETA
     narrow = M.beam(partial_shapes(hybrid, models), reverse=True, width=1)
     assert narrow.evaluations <= m.evaluations
+
+
+def test_beam_keeps_every_relevant_category_best_partial_shape_it_meets(hybrid, models):
+    ps = partial_shapes(hybrid, models)
+    m = M.beam(ps, reverse=True, width=2)
+    met = ps.scored()  # a fresh visited table: the whole shape and what the beam met
+    assert len(met) == m.evaluations
+    for c in m.relevant:  # searched or not, each takes the best free partial shape met
+        seen = [ps.score(mask, c, penalise=mask != ps.full) for mask in met
+                if ps.space_free(mask, c)]
+        assert m.scores[c] == pytest.approx(max(seen, default=0.0)), c
 
 
 def test_categories_already_at_theta_are_not_searched(models):
@@ -408,7 +420,7 @@ def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
         exact = M.match(M.PartialShapes(shape, props, graph, models), "exact",
                         categories=list(models))
         for c in exact.searched:
-            assert exact.best[c] == comb.best[c], (shape.id, c)
+            assert exact.scores[c] == comb.scores[c], (shape.id, c)
         checked += 1
     assert checked >= 3
 
@@ -426,7 +438,7 @@ def test_offspring_benchmark_searches_valid_crossover_children(models):
         assert set(row["methods"]) == set(experiment.OFFSPRING_RUNS)
         comb = row["methods"]["combinatorial"]
         for c in row["methods"]["exact"]["searched"]:
-            assert row["methods"]["exact"]["best"][c] == comb["best"][c]
+            assert row["methods"]["exact"]["best"][c]["score"] == comb["best"][c]["score"]
         assert row["methods"]["reverse-beam-w2"]["evaluations"] >= 1
     assert summary["exact_equals_combinatorial"] == 1.0
     assert 0 <= summary["reverse_w2_within_0.02_of_combinatorial_s_p"] <= 1

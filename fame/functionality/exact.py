@@ -22,11 +22,14 @@ Every term's minimum over its relaxed set is below its value at the model's
 weight field, and the nearest training descriptor is taken per term as the
 model does, so ``1 - sum(minima)`` bounds the raw score from above, and the
 monotone normalisation keeps the order. Subsets are evaluated in decreasing
-order of their bounds, all searched categories at once; a category is settled
-when its best score reaches the bound of every subset not yet evaluated (ties
-of normalised scores go to the higher raw score, as in every search). The
-result, score and partial shape, equals the combinatorial search's for the
-searched categories.
+order of their bounds, every relevant category at once (the shape's parents'
+categories, as for s_p and s_m, including those the whole shape already
+serves: there is no early stop at ``THETA``); a category is settled when its
+best normalised score reaches the normalised bound of every subset not yet
+evaluated. Its score therefore equals the combinatorial search's for every
+relevant category, and so do s_p and s_m. Where several partial shapes tie on
+the normalised score, the one found first is kept, which may be another than
+the combinatorial search's (that takes the highest raw score).
 """
 
 from __future__ import annotations
@@ -118,23 +121,24 @@ def score_bound(model, inputs: BoundInputs) -> float:
 
 
 def exact(ps, categories=None):
-    """The combinatorial optimum of every searched category, evaluating few subsets.
+    """The combinatorial optimum of every relevant category, evaluating few subsets.
 
     Parameters
     ----------
     ps : fame.functionality.matching.PartialShapes
     categories : list of str, optional
-        As for the beam searches (default: the parents' categories).
+        The relevant categories (default: the parents' categories, see
+        :func:`~fame.functionality.matching.searched_categories`).
 
     Returns
     -------
     fame.functionality.matching.Match
         ``params`` holds ``bounded`` (subsets bounded) and ``pruned``.
     """
-    from .matching import EXACT_MAX_UNITS, valid_subsets
+    from .matching import EXACT_MAX_UNITS, searched_categories, valid_subsets
 
     scores, best, mark = ps.start()
-    searched = ps.to_search(categories)
+    searched = searched_categories(ps.shape, ps.models, categories)
     pool = valid_subsets(ps, EXACT_MAX_UNITS, "exact", "reverse-beam") if searched else []
     heap, counter = [], itertools.count()
     for mask in pool:
@@ -142,13 +146,13 @@ def exact(ps, categories=None):
         for c in searched:
             raw = score_bound(ps.models[c], inputs)
             bound = (ps.models[c].normalise(raw), raw)
-            if bound > (scores[c], ps.raw(best[c], c)):
+            if bound[0] > scores[c]:
                 heapq.heappush(heap, (-bound[0], -bound[1], next(counter), c, mask))
     visited = set()
     while heap:
-        neg_norm, neg_raw, _, c, mask = heapq.heappop(heap)
-        if (-neg_norm, -neg_raw) <= (scores[c], ps.raw(best[c], c)):
-            continue  # this subset cannot beat the category's best (ties as in beats())
+        neg_norm, _, _, c, mask = heapq.heappop(heap)
+        if -neg_norm <= scores[c]:
+            continue  # this subset cannot beat the category's best
         if mask not in visited:
             visited.add(mask)
             ps.consider(mask, searched, scores, best)

@@ -130,6 +130,12 @@ def run_shape(shape, models, params, repeats: int = 3, runs=None, artefacts=None
     return entry
 
 
+def same_scores(run, reference) -> bool:
+    """Whether a run's score of every category it searched equals the reference run's."""
+    return all(run["best"][c]["score"] == reference["best"][c]["score"]
+               for c in run["searched"])
+
+
 def summary(shapes) -> dict:
     """The comparison's targets, measured on the experiment's shapes."""
     def meth(s, name):
@@ -162,8 +168,7 @@ def summary(shapes) -> dict:
         for s in shapes]
     if all("exact" in s["methods"] for s in shapes):
         out["exact_equals_combinatorial"] = sum(
-            all(meth(s, "exact")["best"][c] == meth(s, "combinatorial")["best"][c]
-                for c in meth(s, "exact")["searched"]) for s in shapes)
+            same_scores(meth(s, "exact"), meth(s, "combinatorial")) for s in shapes)
         out["exact_over_reverse_w2_evaluations"] = [
             round(meth(s, "exact")["evaluations"] / meth(s, "reverse-beam-w2")["evaluations"], 3)
             for s in shapes]
@@ -466,8 +471,8 @@ def offspring_summary(rows) -> dict:
         return m(row, top, "evaluations") / max(m(row, bottom, "evaluations"), 1)
 
     n = len(rows)
-    exact_same = sum(all(m(r, "exact", "best")[c] == m(r, "combinatorial", "best")[c]
-                         for c in m(r, "exact", "searched")) for r in rows)
+    exact_same = sum(same_scores(r["methods"]["exact"], r["methods"]["combinatorial"])
+                     for r in rows)
     return {
         "offspring": n,
         "median_units": statistics.median(r["units"] for r in rows),

@@ -17,12 +17,17 @@ Common rules (Algorithms 2-4 of the seed):
   the beam searches keep them with 0.1 taken from their normalised score (the
   thesis takes it from the raw score, whose spread is wider there than ours;
   the aim is the same: stable shapes first in the beam).
-* The beam searches (and the exact search) look only at the *searched*
-  categories: the shape's parents' categories (``lineage.parent_categories``,
-  else the shape's ``categories``, else every category), minus those whose
-  whole-shape score already reaches ``THETA``; a beam search stops a category
-  as soon as a partial shape reaches ``THETA`` (with its space free). Other
-  categories keep their whole-shape score.
+* The beam searches run for the *searched* categories, one after the other:
+  the shape's *relevant* categories (its parents' categories,
+  ``lineage.parent_categories``, else the shape's ``categories``, else every
+  category) minus those that already reach ``THETA``, and a category's search
+  stops as soon as a partial shape reaches ``THETA`` (with its space free).
+  Line 18 of Algorithm 3 scores every partial shape the search meets for every
+  category; here every relevant category keeps the best of them, so a
+  category that another category's search lifts to ``THETA`` is not searched
+  again, and one that the whole shape already serves (chair 0.97) still takes
+  a better partial shape (chair 1.0) that a search meets. Categories that are
+  not relevant keep their whole-shape score.
 * **Functional space** (:meth:`PartialShapes.space_free`): a partial shape counts
   for a category only if the category's functional spaces, located on it, are
   free of every point of the whole shape (other parts may block a seat). A
@@ -257,6 +262,10 @@ class PartialShapes:
             self.category_evaluations += len(missing)
         return {c: self._raw[mask, c] for c in categories}
 
+    def scored(self) -> list:
+        """Part bitmasks of the partial shapes scored so far (the *visited* table's keys)."""
+        return sorted({mask for mask, _ in self._raw})
+
     def raw(self, mask: int, category: str) -> float:
         """Raw score of a partial shape for one category (memoised)."""
         return self.raws(mask, [category])[category]
@@ -401,6 +410,7 @@ def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: i
         raise FameError(f"beam width and start size must be >= 1, got {width}, {start_units}")
     scores, best, mark = ps.start()
     searched = ps.to_search(categories)
+    relevant = searched_categories(ps.shape, ps.models, categories)
     if reverse:
         start = [(1 << n) - 1]
     else:
@@ -419,13 +429,15 @@ def beam(ps: PartialShapes, reverse: bool = True, width: int = 2, start_units: i
                     mask = ps.of_units(succ)
                     if not ps.valid(mask)[0]:
                         continue
-                    ps.raws(mask, searched)  # every searched category, as line 18 of Algorithm 3
-                    s = ps.score(mask, f, penalise=True)
+                    ps.raws(mask, relevant)  # every category at once, as line 18 of Algorithm 3
                     visited.add(mask)
-                    opened.append((s, ps.raw(mask, f), succ))
                     closed.add(succ)
-                    if s > scores[f] and ps.space_free(mask, f):
-                        scores[f], best[f] = s, mask
+                    for c in relevant:  # each keeps the best partial shape any search saw
+                        s = ps.score(mask, c, penalise=True)
+                        if c == f:
+                            opened.append((s, ps.raw(mask, f), succ))
+                        if s > scores[c] and ps.space_free(mask, c):
+                            scores[c], best[c] = s, mask
                     if scores[f] >= THETA:
                         break
                 if scores[f] >= THETA:
