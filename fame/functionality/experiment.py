@@ -441,8 +441,8 @@ def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: in
         exact search equals the combinatorial optimum.
     """
     rows = []
-    for child, props, graph in crossover_offspring(parents, models, params, count, seed, units,
-                                                   log=log):
+    children = crossover_offspring(parents, models, params, count, seed, units, log=log)
+    for k, (child, props, graph) in enumerate(children):
         row = {"id": child.id, "units": len(shape_units(child)),
                "recipe": child.meta["recipe"],
                "methods": {}}
@@ -455,6 +455,9 @@ def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: in
                                     "searched": result.searched,
                                     "best": result.to_json()["best"]}
         rows.append(row)
+        if log:
+            log(f"searched {k + 1}/{len(children)}: {child.id}, " + ", ".join(
+                f"{name} {m['seconds']:.2f}s" for name, m in row["methods"].items()))
     return {"format": "fame-offspring-benchmark/1", "seed": seed, "offspring": rows,
             "summary": offspring_summary(rows)}
 
