@@ -327,7 +327,10 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("shape")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
     s.add_argument("--method", default="reverse-beam",
-                   choices=["combinatorial", "reverse-beam", "forward-beam", "simplified", "exact"])
+                   choices=["combinatorial", "reverse-beam", "forward-beam", "simplified",
+                            "exact", "exact-categories"],
+                   help="exact certifies s_p and s_m; exact-categories every relevant "
+                        "category's score (default: reverse-beam)")
     s.add_argument("--width", type=int, default=2, help="beam width w (beam searches)")
     s.add_argument("--start-parts", type=int, default=3,
                    help="n_parts: size of the forward beam's start subsets")

@@ -236,15 +236,36 @@ def test_combinatorial_is_the_best_over_connected_stable_subsets(hybrid, models)
     assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] > 0.9
 
 
-def test_exact_equals_combinatorial_with_fewer_evaluations(hybrid, models):
+def test_exact_categories_equals_combinatorial_with_fewer_evaluations(hybrid, models):
     comb = M.combinatorial(partial_shapes(hybrid, models))
-    exact = M.match(partial_shapes(hybrid, models), "exact")
+    exact = M.match(partial_shapes(hybrid, models), "exact-categories")
+    assert exact.method == "exact-categories" and exact.params["goal"] == "categories"
     assert exact.searched == ["chair", "table"]
     for c in exact.searched:
         assert exact.scores[c] == comb.scores[c]
     assert (exact.s_p, exact.s_m) == (comb.s_p, comb.s_m)
     assert exact.evaluations <= comb.evaluations
     assert exact.params["bounded"] == comb.evaluations - 1  # every connected, stable proper subset
+
+
+def test_exact_equals_combinatorial_s_p_and_s_m_with_no_more_evaluations(hybrid, models):
+    comb = M.combinatorial(partial_shapes(hybrid, models))
+    full = M.match(partial_shapes(hybrid, models), "exact-categories")
+    exact = M.match(partial_shapes(hybrid, models), "exact")
+    assert exact.method == "exact" and exact.params["goal"] == "shape"
+    assert (exact.s_p, exact.s_m) == (comb.s_p, comb.s_m)
+    top = max(exact.relevant, key=lambda c: exact.scores[c])
+    assert exact.scores[top] == comb.scores[top] == comb.s_p
+    for c in exact.relevant:  # every category is on the same side of THETA
+        assert (exact.scores[c] >= M.THETA) == (comb.scores[c] >= M.THETA)
+    assert exact.evaluations <= full.evaluations
+
+
+def test_exact_search_goal_is_checked(hybrid, models):
+    from fame.functionality.exact import exact
+
+    with pytest.raises(FameError, match="unknown exact-search goal 'all'; choose from shape"):
+        exact(partial_shapes(hybrid, models), goal="all")
 
 
 def test_reverse_beam_finds_the_chair_and_stops_at_theta(hybrid, models):
@@ -373,6 +394,10 @@ def test_experiment_tables_and_summary(hybrid, models, tmp_path):
     assert entry["parent_categories"] == ["chair", "table"] and entry["units"] == 5
     summ = result["summary"]
     assert summ["exact_equals_combinatorial"] == 1 and summ["full_lower_than_partial"] in (0, 1)
+    assert summ["exact_categories_equals_combinatorial"] == 1
+    rev = entry["methods"]["reverse-beam-w2"]["evaluations"]
+    assert summ["exact_over_reverse_w2_evaluations_total"] == round(
+        entry["methods"]["exact"]["evaluations"] / rev, 3)
     text = experiment.tables_markdown(result, "sheets")
     for number in ("5.1", "5.5", "5.8", "5.9"):
         assert f"Table {number}" in text
@@ -416,11 +441,15 @@ def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
         except FameError:
             continue
         props, graph = analysed(shape)
-        comb = M.combinatorial(M.PartialShapes(shape, props, graph, models))
-        exact = M.match(M.PartialShapes(shape, props, graph, models), "exact",
+        comb = M.combinatorial(M.PartialShapes(shape, props, graph, models), list(models))
+        exact = M.match(M.PartialShapes(shape, props, graph, models), "exact-categories",
                         categories=list(models))
         for c in exact.searched:
             assert exact.scores[c] == comb.scores[c], (shape.id, c)
+        quick = M.match(M.PartialShapes(shape, props, graph, models), "exact",
+                        categories=list(models))
+        assert (quick.s_p, quick.s_m) == (comb.s_p, comb.s_m), shape.id
+        assert quick.evaluations <= exact.evaluations
         checked += 1
     assert checked >= 3
 
@@ -436,11 +465,14 @@ def test_offspring_benchmark_searches_valid_crossover_children(models):
         assert 2 <= row["units"] <= 6
         assert row["recipe"]["place"] in ("exchange", "insert") and row["recipe"]["id"] == row["id"]
         assert set(row["methods"]) == set(experiment.OFFSPRING_RUNS)
-        comb = row["methods"]["combinatorial"]
-        for c in row["methods"]["exact"]["searched"]:
-            assert row["methods"]["exact"]["best"][c]["score"] == comb["best"][c]["score"]
+        comb, exact = row["methods"]["combinatorial"], row["methods"]["exact-categories"]
+        for c in exact["searched"]:
+            assert exact["best"][c]["score"] == comb["best"][c]["score"]
+        assert (row["methods"]["exact"]["s_p"], row["methods"]["exact"]["s_m"]) == (
+            comb["s_p"], comb["s_m"])
         assert row["methods"]["reverse-beam-w2"]["evaluations"] >= 1
-    assert summary["exact_equals_combinatorial"] == 1.0
+    assert summary["exact_equals_combinatorial"] == summary[
+        "exact_categories_equals_combinatorial"] == 1.0
     assert 0 <= summary["reverse_w2_within_0.02_of_combinatorial_s_p"] <= 1
     assert experiment.offspring_summary([]) == {"offspring": 0}
 

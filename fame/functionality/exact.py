@@ -24,12 +24,25 @@ model does, so ``1 - sum(minima)`` bounds the raw score from above, and the
 monotone normalisation keeps the order. Subsets are evaluated in decreasing
 order of their bounds, every relevant category at once (the shape's parents'
 categories, as for s_p and s_m, including those the whole shape already
-serves: there is no early stop at ``THETA``); a category is settled when its
-best normalised score reaches the normalised bound of every subset not yet
-evaluated. Its score therefore equals the combinatorial search's for every
-relevant category, and so do s_p and s_m. Where several partial shapes tie on
-the normalised score, the one found first is kept, which may be another than
-the combinatorial search's (that takes the highest raw score).
+serves: there is no early stop at ``THETA``). What the search certifies is its
+*goal*:
+
+``"shape"`` (method ``exact``)
+    The shape's scores: ``s_p`` and ``s_m`` equal the combinatorial search's.
+    A subset is evaluated only if its bound could raise ``s_p`` (it exceeds
+    the best score of every relevant category so far) or ``s_m`` (it reaches
+    ``THETA`` for a category still below it). The category that gives ``s_p``
+    has its combinatorial score; another category has the best score met,
+    which reaches ``THETA`` exactly where the combinatorial one does.
+``"categories"`` (method ``exact-categories``)
+    Every relevant category's score: a category is settled when its best
+    normalised score reaches the normalised bound of every subset not yet
+    evaluated, so each score equals the combinatorial search's. This costs
+    more evaluations.
+
+Where several partial shapes tie on the normalised score, the one found first
+is kept, which may be another than the combinatorial search's (that takes the
+highest raw score).
 """
 
 from __future__ import annotations
@@ -120,8 +133,12 @@ def score_bound(model, inputs: BoundInputs) -> float:
     return float(min(1.0, 1.0 - d + BOUND_SLACK))
 
 
-def exact(ps, categories=None):
-    """The combinatorial optimum of every relevant category, evaluating few subsets.
+#: What the exact search certifies (see the module's docstring).
+GOALS = ("shape", "categories")
+
+
+def exact(ps, categories=None, goal: str = "shape"):
+    """The combinatorial optimum, evaluating few subsets.
 
     Parameters
     ----------
@@ -129,14 +146,20 @@ def exact(ps, categories=None):
     categories : list of str, optional
         The relevant categories (default: the parents' categories, see
         :func:`~fame.functionality.matching.searched_categories`).
+    goal : {"shape", "categories"}
+        Certify ``s_p`` and ``s_m``, or every relevant category's score.
 
     Returns
     -------
     fame.functionality.matching.Match
-        ``params`` holds ``bounded`` (subsets bounded) and ``pruned``.
+        ``params`` holds the ``goal``, ``bounded`` (subsets bounded) and
+        ``pruned`` (bounded subsets never evaluated).
     """
-    from .matching import EXACT_MAX_UNITS, searched_categories, valid_subsets
+    from ..errors import FameError
+    from .matching import EXACT_MAX_UNITS, THETA, searched_categories, valid_subsets
 
+    if goal not in GOALS:
+        raise FameError(f"unknown exact-search goal {goal!r}; choose from {', '.join(GOALS)}")
     scores, best, mark = ps.start()
     searched = searched_categories(ps.shape, ps.models, categories)
     pool = valid_subsets(ps, EXACT_MAX_UNITS, "exact", "reverse-beam") if searched else []
@@ -151,11 +174,18 @@ def exact(ps, categories=None):
     visited = set()
     while heap:
         neg_norm, _, _, c, mask = heapq.heappop(heap)
-        if -neg_norm <= scores[c]:
+        bound = -neg_norm
+        if bound <= scores[c]:
             continue  # this subset cannot beat the category's best
+        if goal == "shape" and bound <= max(scores[k] for k in searched):
+            if bound < THETA:
+                break  # no subset left can raise s_p or reach THETA
+            if scores[c] >= THETA:
+                continue  # the category counts in s_m already and cannot raise s_p
         if mask not in visited:
             visited.add(mask)
             ps.consider(mask, searched, scores, best)
-    match = ps.finish("exact", {"bounded": len(pool), "pruned": len(pool) - len(visited)},
-                      scores, best, searched, visited, mark, categories)
-    return match
+    name = "exact" if goal == "shape" else "exact-categories"
+    return ps.finish(name, {"goal": goal, "bounded": len(pool),
+                            "pruned": len(pool) - len(visited)},
+                     scores, best, searched, visited, mark, categories)

@@ -31,6 +31,7 @@ RUNS = {
     "forward-beam-n3": ("forward-beam", 2, 3),
     "simplified": ("simplified", 2, 3),
     "exact": ("exact", 2, 3),
+    "exact-categories": ("exact-categories", 2, 3),
 }
 
 #: The seed's tables and the runs each shows.
@@ -136,6 +137,15 @@ def same_scores(run, reference) -> bool:
                for c in run["searched"])
 
 
+def same_shape_scores(run, reference) -> bool:
+    """Whether a run's s_p and s_m equal the reference run's."""
+    return run["s_p"] == reference["s_p"] and run["s_m"] == reference["s_m"]
+
+
+#: The exact runs and what each must equal of the combinatorial search's result.
+EXACT_CHECKS = {"exact": same_shape_scores, "exact-categories": same_scores}
+
+
 def summary(shapes) -> dict:
     """The comparison's targets, measured on the experiment's shapes."""
     def meth(s, name):
@@ -166,12 +176,20 @@ def summary(shapes) -> dict:
     out["reverse_w2_over_combinatorial_evaluations"] = [
         round(meth(s, "reverse-beam-w2")["evaluations"] / meth(s, "combinatorial")["evaluations"], 3)
         for s in shapes]
-    if all("exact" in s["methods"] for s in shapes):
-        out["exact_equals_combinatorial"] = sum(
-            same_scores(meth(s, "exact"), meth(s, "combinatorial")) for s in shapes)
-        out["exact_over_reverse_w2_evaluations"] = [
-            round(meth(s, "exact")["evaluations"] / meth(s, "reverse-beam-w2")["evaluations"], 3)
+    rev = sum(meth(s, "reverse-beam-w2")["evaluations"] for s in shapes)
+    out["reverse_w2_over_combinatorial_evaluations_total"] = round(
+        rev / sum(meth(s, "combinatorial")["evaluations"] for s in shapes), 3)
+    for name, same in EXACT_CHECKS.items():
+        if not all(name in s["methods"] for s in shapes):
+            continue
+        key = name.replace("-", "_")
+        out[f"{key}_equals_combinatorial"] = sum(
+            same(meth(s, name), meth(s, "combinatorial")) for s in shapes)
+        out[f"{key}_over_reverse_w2_evaluations"] = [
+            round(meth(s, name)["evaluations"] / meth(s, "reverse-beam-w2")["evaluations"], 3)
             for s in shapes]
+        out[f"{key}_over_reverse_w2_evaluations_total"] = round(
+            sum(meth(s, name)["evaluations"] for s in shapes) / rev, 3)
     return out
 
 
@@ -331,7 +349,7 @@ def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
 #: Crossover candidates between two progress lines of :func:`crossover_offspring`.
 PROGRESS_EVERY = 250
 #: Searches compared on random crossover offspring (:func:`offspring_benchmark`).
-OFFSPRING_RUNS = ("combinatorial", "reverse-beam-w2", "simplified", "exact")
+OFFSPRING_RUNS = ("combinatorial", "reverse-beam-w2", "simplified", "exact", "exact-categories")
 
 
 def crossover_candidates(parents: dict, params, seed: int = 0):
@@ -474,9 +492,7 @@ def offspring_summary(rows) -> dict:
         return m(row, top, "evaluations") / max(m(row, bottom, "evaluations"), 1)
 
     n = len(rows)
-    exact_same = sum(same_scores(r["methods"]["exact"], r["methods"]["combinatorial"])
-                     for r in rows)
-    return {
+    out = {
         "offspring": n,
         "median_units": statistics.median(r["units"] for r in rows),
         "reverse_w2_within_0.02_of_combinatorial_s_p": round(sum(
@@ -488,12 +504,16 @@ def offspring_summary(rows) -> dict:
                      for k in OFFSPRING_RUNS},
         "reverse_w2_over_combinatorial_evaluations_median": round(statistics.median(
             ratio(r, "reverse-beam-w2", "combinatorial") for r in rows), 3),
-        "exact_over_reverse_w2_evaluations_median": round(statistics.median(
-            ratio(r, "exact", "reverse-beam-w2") for r in rows), 3),
-        "exact_equals_combinatorial": round(exact_same / n, 3),
         "seconds_median": {k: round(statistics.median(m(r, k, "seconds") for r in rows), 4)
                            for k in OFFSPRING_RUNS},
     }
+    for name, same in EXACT_CHECKS.items():
+        key = name.replace("-", "_")
+        out[f"{key}_over_reverse_w2_evaluations_median"] = round(statistics.median(
+            ratio(r, name, "reverse-beam-w2") for r in rows), 3)
+        out[f"{key}_equals_combinatorial"] = round(sum(
+            same(r["methods"][name], r["methods"]["combinatorial"]) for r in rows) / n, 3)
+    return out
 
 
 def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed: int = 0,

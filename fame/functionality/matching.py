@@ -71,7 +71,8 @@ COMBINATORIAL_MAX_UNITS = 12
 #: Most units the exact search accepts (it bounds all 2^n subsets, cheaply).
 EXACT_MAX_UNITS = 14
 #: Search methods, as named on the command line.
-METHODS = ("combinatorial", "reverse-beam", "forward-beam", "simplified", "exact")
+METHODS = ("combinatorial", "reverse-beam", "forward-beam", "simplified", "exact",
+           "exact-categories")
 
 
 def shape_units(shape) -> list:
@@ -488,10 +489,10 @@ def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
         return beam(ps, False, width, start_parts, categories)
     if method == "simplified":
         return simplified(ps, categories)
-    if method == "exact":
+    if method in ("exact", "exact-categories"):
         from .exact import exact
 
-        return exact(ps, categories)
+        return exact(ps, categories, "shape" if method == "exact" else "categories")
     raise FameError(f"unknown matching method {method!r}; choose from {', '.join(METHODS)}")
 
 
