@@ -158,7 +158,7 @@ properties:
     properties:
       scores:
         type: string
-        enum: [combinatorial, reverse-beam-w1, reverse-beam-w2, reverse-beam-w3, forward-beam-n1, forward-beam-n2, forward-beam-n3, simplified, exact]
+        enum: [combinatorial, reverse-beam-w1, reverse-beam-w2, reverse-beam-w3, forward-beam-n1, forward-beam-n2, forward-beam-n3, simplified, exact, exact-categories]
         default: exact
         description: Which search's scores rank the experiment's hybrids.
       rank_by:

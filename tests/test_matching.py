@@ -5,6 +5,7 @@ cart, shelf); the hybrid is a hand-built chair standing beside a table.
 """
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -506,3 +507,11 @@ def test_cli_hybrids_writes_multifunctional_recipes(saved, models, capsys, tmp_p
     child = experiment.make_hybrids(recipes, tmp_path)[0]
     result = M.combinatorial(M.PartialShapes(child, *analysed(child), models))
     assert result.relevant == ["chair", "table"] and result.s_m == 2  # both parents served
+
+
+def test_config_offers_every_experiment_run_for_the_gallery():
+    import yaml
+
+    schema = yaml.safe_load(open(Path(__file__).parents[1] / "schemas" / "config.schema.yaml"))
+    enum = schema["properties"]["gallery"]["properties"]["scores"]["enum"]
+    assert enum == list(experiment.RUNS)
