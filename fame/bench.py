@@ -82,10 +82,10 @@ def bench_preprocess(repeats: int = 5) -> dict:
     return out
 
 
-def run(what: str, repeats: int = 5, count: int = 30) -> dict:
-    """Run the benchmark ``what`` (``count``: offspring of the ``offspring`` benchmark)."""
+def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = False) -> dict:
+    """Run the benchmark ``what`` (``count``, ``multifunctional``: of the ``offspring`` one)."""
     if what == "offspring":
-        return bench_offspring(count)
+        return bench_offspring(count, multifunctional=multifunctional)
     return {"preprocess": bench_preprocess, "score": bench_score,
             "matching": bench_matching, "lfd": bench_lfd}[what](repeats)
 
@@ -159,7 +159,7 @@ def bench_matching(repeats: int = 5, models_dir="results/models", recipes="data/
 
 
 def bench_offspring(count: int = 30, models_dir="results/models", parents="data/parents",
-                    seed: int = 0) -> dict:
+                    seed: int = 0, multifunctional: bool = False) -> dict:
     """The searches on ``count`` random part group exchange offspring of the default parents.
 
     See :func:`fame.functionality.experiment.offspring_benchmark`: each search
@@ -172,7 +172,8 @@ def bench_offspring(count: int = 30, models_dir="results/models", parents="data/
 
     shapes = {p.stem: load_shape(p) for p in sorted(Path(parents).glob("*.json"))}
     return experiment.offspring_benchmark(shapes, load_models(models_dir), PreprocessParams(),
-                                          count, seed, log=lambda m: print(m, file=sys.stderr))
+                                          count, seed, log=lambda m: print(m, file=sys.stderr),
+                                          multifunctional=multifunctional)
 
 
 def dense_shape(faces: int = 20_000):

@@ -228,7 +228,8 @@ def cmd_hybrids(args):
 def cmd_bench(args):
     from . import bench
 
-    result = bench.run(args.what, repeats=args.repeats, count=args.count)
+    result = bench.run(args.what, repeats=args.repeats, count=args.count,
+                       multifunctional=args.multifunctional)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -362,6 +363,9 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--repeats", type=int, default=5)
     s.add_argument("--count", type=int, default=30,
                    help="offspring: how many random exchange offspring to search")
+    s.add_argument("--multifunctional", action="store_true",
+                   help="offspring: only children whose combinatorial search finds every parent "
+                        "category at >= 0.9")
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")

@@ -478,6 +478,23 @@ def test_offspring_benchmark_searches_valid_crossover_children(models):
     assert experiment.offspring_summary([]) == {"offspring": 0}
 
 
+def test_multifunctional_offspring_benchmark_keeps_children_serving_both_parents(models):
+    parents = {"c": simple_chair("c"), "t": simple_table("t")}
+    result = experiment.offspring_benchmark(parents, models, PARAMS, count=2, seed=1,
+                                            units=(2, 6), multifunctional=True)
+    assert result["multifunctional"] is True
+    assert result["offspring"], "no child of a chair and a table serves both"
+    for row in result["offspring"]:
+        best = row["methods"]["combinatorial"]["best"]
+        assert best["chair"]["score"] >= M.THETA and best["table"]["score"] >= M.THETA
+        assert row["methods"]["combinatorial"]["s_m"] == 2
+    summary = result["summary"]
+    total = summary["reverse_w2_over_combinatorial_evaluations_total"]
+    rows = result["offspring"]
+    assert total == round(sum(r["methods"]["reverse-beam-w2"]["evaluations"] for r in rows)
+                          / sum(r["methods"]["combinatorial"]["evaluations"] for r in rows), 3)
+
+
 def test_crossover_offspring_are_connected_stable_and_sized(models):
     parents = {"c": simple_chair("c"), "t": simple_table("t")}
     recipes, _ = experiment.crossover_candidates(parents, PARAMS)

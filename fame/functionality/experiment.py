@@ -446,8 +446,13 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
 
 
 def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: int = 0,
-                        units=(6, 10), log=None) -> dict:
+                        units=(6, 10), log=None, multifunctional: bool = False) -> dict:
     """How the fast searches compare with the combinatorial one on random crossover offspring.
+
+    With ``multifunctional``, only children in which the combinatorial search
+    finds every parent category at or above ``THETA`` (:func:`parents_served`)
+    are kept, as the experiment's hybrids are chosen, but every one of them in
+    the order of ``seed`` rather than one per pair of parents.
 
     Returns
     -------
@@ -459,7 +464,8 @@ def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: in
         exact search equals the combinatorial optimum.
     """
     rows = []
-    children = crossover_offspring(parents, models, params, count, seed, units, log=log)
+    keep = (lambda ps: parents_served(ps) is not None) if multifunctional else None
+    children = crossover_offspring(parents, models, params, count, seed, units, keep, log=log)
     for k, (child, props, graph) in enumerate(children):
         row = {"id": child.id, "units": len(shape_units(child)),
                "recipe": child.meta["recipe"],
@@ -476,7 +482,8 @@ def offspring_benchmark(parents: dict, models, params, count: int = 30, seed: in
         if log:
             log(f"searched {k + 1}/{len(children)}: {child.id}, " + ", ".join(
                 f"{name} {m['seconds']:.2f}s" for name, m in row["methods"].items()))
-    return {"format": "fame-offspring-benchmark/1", "seed": seed, "offspring": rows,
+    return {"format": "fame-offspring-benchmark/1", "seed": seed,
+            "multifunctional": multifunctional, "offspring": rows,
             "summary": offspring_summary(rows)}
 
 
@@ -500,6 +507,9 @@ def offspring_summary(rows) -> dict:
             for r in rows) / n, 3),
         "reverse_w2_same_s_m_as_combinatorial": round(sum(
             m(r, "reverse-beam-w2", "s_m") == m(r, "combinatorial", "s_m") for r in rows) / n, 3),
+        "reverse_w2_over_combinatorial_evaluations_total": round(
+            sum(m(r, "reverse-beam-w2", "evaluations") for r in rows)
+            / max(sum(m(r, "combinatorial", "evaluations") for r in rows), 1), 3),
         "s_m_mean": {k: round(statistics.mean(m(r, k, "s_m") for r in rows), 3)
                      for k in OFFSPRING_RUNS},
         "reverse_w2_over_combinatorial_evaluations_median": round(statistics.median(
@@ -514,6 +524,27 @@ def offspring_summary(rows) -> dict:
         out[f"{key}_equals_combinatorial"] = round(sum(
             same(r["methods"][name], r["methods"]["combinatorial"]) for r in rows) / n, 3)
     return out
+
+
+def parents_served(ps):
+    """The combinatorial scores of a child's parent categories if all reach ``THETA``, else None.
+
+    Parameters
+    ----------
+    ps : fame.functionality.matching.PartialShapes
+        Of a crossover child (``lineage.parent_categories``).
+    """
+    from .matching import combinatorial
+
+    lineage = ps.shape.lineage or {}
+    cats = [c for cs in (lineage.get("parent_categories") or {}).values() for c in cs
+            if c in ps.models]
+    if not cats:
+        return None
+    result = combinatorial(ps, cats)
+    if any(result.scores[c] < THETA for c in cats):
+        return None
+    return {c: result.scores[c] for c in cats}
 
 
 def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed: int = 0,
@@ -532,24 +563,18 @@ def multifunctional_recipes(parents: dict, models, params, count: int = 5, seed:
         Recipes as in ``data/hybrids.yaml``, each with a ``note`` giving the
         combinatorial scores that chose it.
     """
-    from .matching import combinatorial
-
     taken, notes = set(), {}
 
     def new_pair(recipe):
         return frozenset((recipe["a"], recipe["b"])) not in taken
 
     def both_categories(ps):
-        child = ps.shape
-        cats = [c for cs in child.lineage["parent_categories"].values() for c in cs if c in models]
-        if not cats:
+        scores = parents_served(ps)
+        if scores is None:
             return False
-        result = combinatorial(ps, cats)
-        if any(result.scores[c] < THETA for c in cats):
-            return False
-        taken.add(frozenset(child.lineage["parents"]))
-        notes[child.id] = "combinatorial: " + ", ".join(
-            f"{c} {result.scores[c]:.3f}" for c in cats)
+        taken.add(frozenset(ps.shape.lineage["parents"]))
+        notes[ps.shape.id] = "combinatorial: " + ", ".join(
+            f"{c} {v:.3f}" for c, v in scores.items())
         return True
 
     found = crossover_offspring(parents, models, params, count, seed, units, both_categories, log,
