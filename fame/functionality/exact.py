@@ -52,6 +52,7 @@ import itertools
 
 import numpy as np
 
+from ..errors import FameError
 from .model import BINARY, BINS, pair_onehot, pair_sample, unary_onehot
 from .properties import NAMES
 
@@ -155,7 +156,6 @@ def exact(ps, categories=None, goal: str = "shape"):
         ``params`` holds the ``goal``, ``bounded`` (subsets bounded) and
         ``pruned`` (bounded subsets never evaluated).
     """
-    from ..errors import FameError
     from .matching import EXACT_MAX_UNITS, THETA, searched_categories, valid_subsets
 
     if goal not in GOALS:
