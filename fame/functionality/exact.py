@@ -134,8 +134,8 @@ def score_bound(model, inputs: BoundInputs) -> float:
     return float(min(1.0, 1.0 - d + BOUND_SLACK))
 
 
-#: What the exact search certifies (see the module's docstring).
-GOALS = ("shape", "categories")
+#: What the exact search certifies (see the module's docstring) -> its method name.
+GOALS = {"shape": "exact", "categories": "exact-categories"}
 
 
 def exact(ps, categories=None, goal: str = "shape"):
@@ -185,7 +185,6 @@ def exact(ps, categories=None, goal: str = "shape"):
         if mask not in visited:
             visited.add(mask)
             ps.consider(mask, searched, scores, best)
-    name = "exact" if goal == "shape" else "exact-categories"
-    return ps.finish(name, {"goal": goal, "bounded": len(pool),
-                            "pruned": len(pool) - len(visited)},
+    return ps.finish(GOALS[goal], {"goal": goal, "bounded": len(pool),
+                                   "pruned": len(pool) - len(visited)},
                      scores, best, searched, visited, mark, categories)

@@ -490,9 +490,9 @@ def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
     if method == "simplified":
         return simplified(ps, categories)
     if method in ("exact", "exact-categories"):
-        from .exact import exact
+        from .exact import GOALS, exact
 
-        return exact(ps, categories, "shape" if method == "exact" else "categories")
+        return exact(ps, categories, next(g for g, name in GOALS.items() if name == method))
     raise FameError(f"unknown matching method {method!r}; choose from {', '.join(METHODS)}")
 
 
