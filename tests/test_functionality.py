@@ -140,6 +140,44 @@ def test_partial_features_renormalise_height_and_keep_fixed_properties(training)
     assert np.allclose(alone.fixed, props.fixed[mask])
 
 
+def test_up_height_tells_a_closed_top_from_an_open_floor():
+    """Upward faces at the top (a lid) and at the bottom (a floor) give other up_height bins."""
+    import trimesh
+
+    col = NAMES.index("up_height")
+
+    def up_height_of(mesh):
+        points, faces = trimesh.sample.sample_surface_even(mesh, 3000, seed=0)
+        cloud = PointCloud(points, mesh.face_normals[faces], np.zeros(len(points), int))
+        _, feats = ShapeProperties.from_cloud(cloud).features()
+        return feats[:, col], mesh.face_normals[faces][:, 2]
+
+    lid = trimesh.creation.box((1, 1, 1))
+    values, nz = up_height_of(lid)
+    assert set(np.round(values * 8 - 0.5).astype(int)) <= set(range(8))
+    assert np.all(np.isclose(values[nz > 0.9], 7.5 / 8)), "the lid faces up in the top quarter"
+    floor = trimesh.creation.box((1, 1, 0.02))
+    floor.apply_translation((0, 0, -0.49))
+    wall = trimesh.creation.box((0.02, 1, 1))
+    open_box = trimesh.util.concatenate([floor, wall])
+    values, nz = up_height_of(open_box)
+    up = values[nz > 0.9]
+    assert np.mean(up < 2 / 8) > 0.9, "the floor faces up in the bottom quarter"
+
+
+def test_nearest_takes_one_training_descriptor_per_group():
+    from fame.functionality.bank import nearest
+
+    # two training rows; property 0 is nearer in row 0, property 1 in row 1, row 1 overall
+    stack = np.zeros((1, 2, 2, 2), np.float32)
+    stack[0, 0] = [[1, 0], [1, 0]]
+    stack[0, 1] = [[0.5, 0.5], [0, 1]]
+    current = np.array([[[0.9, 0.1], [0, 1]]], np.float32)
+    valid = np.ones((1, 2), bool)
+    assert np.array_equal(nearest(stack, valid, current)[0], stack[0, 1])
+    assert np.array_equal(nearest(stack, valid, current, [(0, 1)])[0], stack[0, 0])
+
+
 # -------------------------------------------------------------------- scenes
 def test_scenes_match_the_schema(training, tmp_path):
     from fame.atomic import write_json

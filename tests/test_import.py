@@ -287,7 +287,7 @@ def test_label_file(tmp_path):
     trimesh.Trimesh(v, f, process=False).export(src)
     lab = tmp_path / "pair.labels"
     lab.write_text(" ".join(str(x) for x in labels[::-1]) + "\n")  # leg first, then seat
-    shape = load_shape(import_shape(src, tmp_path / "out", labels_file=lab))
+    shape = load_shape(import_shape(src, tmp_path / "out", labels_file=lab, up_axis="z"))
     assert len(shape.parts) == 2
     zmin = [shape.part_mesh(pid).vertices[:, 2].min() for pid in shape.part_ids]
     # the reversed labels give the leg label 0 (part 0, on the floor) and the seat label 1

@@ -273,7 +273,9 @@ def test_reverse_beam_finds_the_chair_and_stops_at_theta(hybrid, models):
     m = M.beam(partial_shapes(hybrid, models), reverse=True, width=2)
     assert m.best["chair"]["parts"] == [0, 1, 2, 3, 4, 5] and m.scores["chair"] >= M.THETA
     narrow = M.beam(partial_shapes(hybrid, models), reverse=True, width=1)
-    assert narrow.evaluations <= m.evaluations
+    # width 1 expands one partial shape per level: the whole shape, then at most n, n - 1, ...
+    units = len(M.shape_units(hybrid[0]))
+    assert 0 < narrow.evaluations <= units * (units + 1) // 2
 
 
 def test_beam_keeps_every_relevant_category_best_partial_shape_it_meets(hybrid, models):

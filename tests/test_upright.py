@@ -91,6 +91,16 @@ def test_turning_permutes_the_feature_rows():
     assert cases.shape == (6, 6, len(FEATURES)) and list(truth) == list(range(6))
 
 
+def test_bookcase_boards_are_levels_only_when_upright():
+    shape = next(s for s in (generate("shelf", 1, i) for i in range(10))
+                 if s.meta["variant"].get("boards", 0) >= 3)
+    rows = dict(zip(CANDIDATES, feature_matrix(shape_meshes(shape))))
+    levels, inner = FEATURES.index("flat_levels"), FEATURES.index("inner_flat")
+    assert rows["z"][levels] >= 3 / 8 and rows["z"][inner] > 0.1
+    for side in ("x", "-x", "y", "-y"):
+        assert rows[side][levels] < rows["z"][levels]
+
+
 def test_area_below_is_exact():
     sphere = trimesh.creation.icosphere(subdivisions=4)
     heights, areas = sphere.vertices[sphere.faces][:, :, 2], sphere.area_faces

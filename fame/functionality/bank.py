@@ -35,8 +35,19 @@ def padded(groups, props):
     return stack, valid
 
 
-def nearest(stack, valid, current, excluded=()):
-    """Per group and property, the training descriptor nearest to ``current``.
+def squared_norms(stack):
+    """Squared norm of every training descriptor of a :func:`padded` stack, ``(g, t_max)``."""
+    flat = stack.reshape(stack.shape[0], stack.shape[1], -1)
+    return np.einsum("gtk,gtk->gt", flat, flat)
+
+
+def nearest(stack, valid, current, excluded=(), norms=None):
+    """Per group, the training descriptor nearest to ``current`` over all its properties.
+
+    The distance is the sum of the squared histogram differences of every
+    property, so one training patch (or pair of patches) answers for the
+    whole descriptor: a shape must resemble one training shape's patch, not
+    one shape's height histogram and another's normals.
 
     Parameters
     ----------
@@ -44,15 +55,19 @@ def nearest(stack, valid, current, excluded=()):
     current : (g, props, BINS) float
     excluded : iterable of (group, row)
         Training rows to leave out (if their group has another row).
+    norms : (g, t_max) float, optional
+        :func:`squared_norms` of ``stack``, to save computing them.
     """
-    d = ((stack - current[:, None]) ** 2).sum(axis=3)  # (g, t_max, props)
+    g, t = valid.shape
+    flat = stack.reshape(g, t, -1)
+    norms = squared_norms(stack) if norms is None else norms
+    # |row - current|^2 less |current|^2, which is the same for every row of a group
+    d = norms - 2 * np.matmul(flat, current.reshape(g, -1, 1))[:, :, 0]
     d[~valid] = np.inf
     for group, row in excluded:
         if valid[group].sum() > 1:
             d[group, row] = np.inf
-    best = d.argmin(axis=1)  # (g, props)
-    groups, props = best.shape
-    return stack[np.arange(groups)[:, None], best, np.arange(props)[None, :]]
+    return stack[np.arange(g), d.argmin(axis=1)]
 
 
 class ModelBank:
@@ -87,10 +102,12 @@ class ModelBank:
                 second.append(off + j if j < k else self.columns)  # the shared context column
                 pair_model.append(c)
         self.unary, self.unary_valid = padded(unary, nf)
+        self.unary_norms = squared_norms(self.unary)
         self.u_alpha = np.vstack(u_alpha).astype(DTYPE) if unary else np.zeros((0, nf), DTYPE)
         self.whole, self.whole_valid = padded(whole, nf)
         self.w_alpha = np.vstack(w_alpha)
         self.pairs, self.pairs_valid = padded(pairs, nb)
+        self.pairs_norms = squared_norms(self.pairs)
         self.p_alpha = np.array(p_alpha, DTYPE).reshape(len(pairs), nb)
         self.first, self.second = np.array(first, int), np.array(second, int)
         self.own = self.second < self.columns  # pairs of two proto-patches
@@ -148,7 +165,7 @@ class ModelBank:
         bterms = np.zeros((len(first), len(BINARY)))
         for step in range(STEPS + 1):
             H = (prepared.onehot_t @ W).T.reshape(cols, nf, BINS)
-            udiff = H - nearest(self.unary, self.unary_valid, H, ex_unary)
+            udiff = H - nearest(self.unary, self.unary_valid, H, ex_unary, self.unary_norms)
             uterms = (udiff ** 2).sum(axis=2) / 2
             grad = onehot @ (2 * self.u_alpha[:, :, None] * udiff).reshape(cols, -1).T
             if len(first):
@@ -158,7 +175,7 @@ class ModelBank:
                 aj = a[:, second].T  # (pairs, s)
                 left = (a[:, first].T @ pairs3.reshape(s, s * kk)).reshape(len(first), s, kk)
                 D = (left * aj[:, :, None]).sum(axis=1).reshape(len(first), len(BINARY), BINS)
-                bdiff = D - nearest(self.pairs, self.pairs_valid, D, ex_pairs)
+                bdiff = D - nearest(self.pairs, self.pairs_valid, D, ex_pairs, self.pairs_norms)
                 bterms = (bdiff ** 2).sum(axis=2) / 2
                 g = (2 * self.p_alpha[:, :, None] * bdiff).reshape(len(first), -1)
                 G = (g @ pairs3.reshape(s * s, kk).T).reshape(len(first), s, s)  # d(d)/d(pair w)

@@ -19,8 +19,9 @@ on its own over every weight field the subset's points allow:
   occupied pair bins (the first rule again).
 
 Every term's minimum over its relaxed set is below its value at the model's
-weight field, and the nearest training descriptor is taken per term as the
-model does, so ``1 - sum(minima)`` bounds the raw score from above, and the
+weight field, and the nearest training descriptor is taken per term (the
+model takes one per proto-patch over all its terms, which is never nearer),
+so ``1 - sum(minima)`` bounds the raw score from above, and the
 monotone normalisation keeps the order. Subsets are evaluated in decreasing
 order of their bounds, every relevant category at once (the shape's parents'
 categories, as for s_p and s_m, including those the whole shape already

@@ -8,7 +8,9 @@ pairs), also between each proto-patch and the whole shape (index ``m``, a
 fixed context patch of uniform weight). On a new (partial) shape a weight field ``W`` (n points × m
 proto-patches, columns on the simplex) is first predicted from point properties
 by per-proto-patch likelihood ratios, then refined by exponentiated gradient
-descent of ``d = d_u + d_b`` against the nearest training descriptors. The
+descent of ``d = d_u + d_b`` against the nearest training descriptors (per
+proto-patch, or pair, the one training descriptor nearest over all its
+properties together). The
 relevance weights Ω (``alpha``) are learned from the training shapes so that
 shapes of the category are close and the others far (a Fisher criterion per
 property). The category score is ``s = 1 − d`` in [0, 1].
@@ -32,7 +34,7 @@ PATCH_SHARE = 0.5
 #: Least share of points a functional space may hold and still be free.
 SPACE_TOLERANCE = 0.03
 #: Model format version.
-VERSION = 6
+VERSION = 7
 
 
 def unary_onehot(features):

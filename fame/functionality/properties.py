@@ -5,6 +5,12 @@ each point's nearest neighbours *within its own part*) and the normal's
 direction are computed once per shape; they do not change when other parts are
 removed, so a partial shape only re-normalises its height and radial distance.
 Every property lies in [0, 1], so histograms share fixed bins.
+
+One property is joint: ``up_height`` tells, for each point, in which quarter
+of the height it lies and whether it faces up. A histogram of one property at
+a time cannot tell an upward face at the top (a closed cabinet's top) from one
+at the bottom inside (a basket's floor): the height and normal histograms are
+the same; ``up_height`` tells them apart.
 """
 
 from __future__ import annotations
@@ -16,7 +22,10 @@ from scipy.spatial import cKDTree
 
 #: Names of the per-point properties, in column order.
 NAMES = ("height", "normal_up", "linearity", "planarity", "sphericity", "radial", "lateral",
-         "depth")
+         "depth", "up_height")
+
+#: Height quarters of ``up_height``, and the vertical normal part above which a point faces up.
+UP_HEIGHT_QUARTERS, FACING_UP = 4, 0.5
 
 #: Neighbours used for the local shape of each point.
 NEIGHBOURS = 12
@@ -96,11 +105,14 @@ class ShapeProperties:
         -------
         mask : (n,) bool
             Which points of the shape are kept.
-        features : (k, 6) float
+        features : (k, len(NAMES)) float
             Columns :data:`NAMES` for the kept points; height is relative to the
             kept points' vertical extent; radial, lateral (|x|) and depth (|y|)
             distances from the vertical axis through their centre are relative to
-            half their bounding-box diagonal.
+            half their bounding-box diagonal; ``up_height`` is one of eight
+            values, ``(2 q + u + 1/2) / 8`` for the height quarter ``q`` and
+            ``u`` = 1 when the normal's vertical part exceeds :data:`FACING_UP`
+            (one bin each when ``BINS`` is 8).
         """
         mask = self.mask(parts)
         pts = self.points[mask]
@@ -110,6 +122,9 @@ class ShapeProperties:
         centre = (lo[:2] + hi[:2]) / 2
         offset = np.abs(pts[:, :2] - centre) / diag * 2
         radial = np.linalg.norm(offset, axis=1)
+        quarter = np.minimum((height * UP_HEIGHT_QUARTERS).astype(int), UP_HEIGHT_QUARTERS - 1)
+        up = self.normals[mask][:, 2] > FACING_UP
+        up_height = (2 * quarter + up + 0.5) / (2 * UP_HEIGHT_QUARTERS)
         feats = np.column_stack([height, self.fixed[mask], radial.clip(0, 1),
-                                 offset.clip(0, 1)])
+                                 offset.clip(0, 1), up_height])
         return mask, feats
