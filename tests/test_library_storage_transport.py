@@ -35,7 +35,7 @@ REQUIRED = {"tv_bench": {"placement", "support"}, "shelf": {"placement", "suppor
 #: Bounding box (lowest, highest) of (width, depth, height) in metres.
 SIZE = {"tv_bench": ((0.9, 0.3, 0.3), (2.3, 0.55, 0.6)),
         "shelf": ((0.25, 0.25, 0.25), (2.05, 0.55, 2.2)),
-        "cabinet": ((0.3, 0.3, 0.3), (2.05, 0.7, 2.2)),
+        "cabinet": ((0.3, 0.28, 0.3), (2.05, 0.7, 2.2)),
         "basket": ((0.15, 0.15, 0.12), (0.7, 0.6, 0.8)),
         "cart": ((0.45, 0.55, 0.7), (0.95, 1.3, 1.4)),
         "stroller": ((0.4, 0.6, 0.9), (0.8, 1.3, 1.3)),

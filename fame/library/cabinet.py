@@ -5,7 +5,8 @@ Structural variants, stored in ``meta["variant"]``:
 - ``form``: ``cabinet`` (a standard cabinet or chest of drawers) | ``tall`` (a
   tall, narrow cabinet) | ``wardrobe`` | ``sideboard`` (low and wide, 2-3
   columns) | ``cube`` (a small storage cube or bedside cabinet) | ``chest`` (a
-  storage box with a lid);
+  storage box with a lid) | ``kitchen_base`` (a deep kitchen base unit) |
+  ``kitchen_wall`` (a shallow kitchen wall unit, standing on its bottom);
 - ``front`` (what fills the case's columns):
 
   - ``doors``: one or two doors in front of a compartment with inner shelf boards;
@@ -50,7 +51,15 @@ of every form) follow the common standard furniture sizes quoted below:
   13 inches, bedside cabinets);
 - ``chest``: 0.3-0.55 m high, 0.5-1.1 m wide, 0.3-0.5 m deep (toy boxes and
   chests are 0.6-1.2 m wide, 0.3-0.48 m high, 0.3-0.46 m deep:
-  thesize.net "toy boxes").
+  thesize.net "toy boxes");
+- ``kitchen_base``: 0.7-0.9 m high, 0.3-0.9 m wide (0.8-1.2 m with two
+  columns), 0.5-0.62 m deep, so often deeper than wide (base units are
+  34.5 in, 0.88 m, high without the worktop and 24 in, 0.61 m, deep, in widths
+  of 9-48 in, 0.23-1.22 m: thespruce.com "standard kitchen cabinet
+  dimensions", homedepot.com "kitchen cabinet sizes");
+- ``kitchen_wall``: 0.3-0.9 m high, 0.3-0.9 m wide (0.6-1.0 m with two
+  columns), 0.28-0.37 m deep (wall units are 12 in, 0.3 m, deep and 12-42 in,
+  0.3-1.07 m, high: the same sources).
 
 Labels: top (a chest's lid) ``placement``; drawers, the bottom and shelf boards
 behind doors, the boards of open compartments (bays inside the case) and a
@@ -76,8 +85,9 @@ from .storage_parts import (
     split_columns,
 )
 
-FORMS = ("cabinet", "tall", "wardrobe", "sideboard", "cube", "chest")
-FORM_P = (0.25, 0.15, 0.15, 0.2, 0.1, 0.15)
+FORMS = ("cabinet", "tall", "wardrobe", "sideboard", "cube", "chest", "kitchen_base",
+         "kitchen_wall")
+FORM_P = (0.2, 0.12, 0.12, 0.16, 0.08, 0.12, 0.12, 0.08)
 
 #: The fronts every form may carry.
 FRONTS = {"cabinet": ("doors", "drawers", "doors_drawers", "drawers_doors", "open_top"),
@@ -85,37 +95,44 @@ FRONTS = {"cabinet": ("doors", "drawers", "doors_drawers", "drawers_doors", "ope
           "wardrobe": ("doors", "drawers_doors"),
           "sideboard": ("doors", "drawers", "doors_drawers", "mixed", "open_top"),
           "cube": ("doors", "drawers"),
-          "chest": ("lid",)}
+          "chest": ("lid",),
+          "kitchen_base": ("doors", "drawers", "doors_drawers"),
+          "kitchen_wall": ("doors",)}
 
 #: Column counts of every form.
 COLUMNS = {"cabinet": (1, 2), "tall": (1,), "wardrobe": (1, 2), "sideboard": (2, 3),
-           "cube": (1,), "chest": (1,)}
+           "cube": (1,), "chest": (1,), "kitchen_base": (1, 2), "kitchen_wall": (1, 2)}
 
 #: What every form stands on.
 BASES = {"cabinet": ("kick", "plinth", "legs", "floor"), "tall": ("kick", "plinth", "floor"),
          "wardrobe": ("kick", "plinth", "floor"), "sideboard": ("kick", "plinth", "legs", "floor"),
-         "cube": ("floor", "legs", "plinth"), "chest": ("floor", "plinth", "legs")}
+         "cube": ("floor", "legs", "plinth"), "chest": ("floor", "plinth", "legs"),
+         "kitchen_base": ("kick", "legs", "floor"), "kitchen_wall": ("floor",)}
 
 #: How often each of :data:`fame.library.storage_parts.HANDLE_STYLES` is drawn.
 HANDLE_P = (0.35, 0.25, 0.4)
 
 #: Height range (metres) of every form, from the floor to the top (sources: module docstring).
 HEIGHT = {"cabinet": (0.6, 1.5), "tall": (1.4, 2.0), "wardrobe": (1.8, 2.2),
-          "sideboard": (0.7, 0.9), "cube": (0.3, 0.6), "chest": (0.3, 0.55)}
+          "sideboard": (0.7, 0.9), "cube": (0.3, 0.6), "chest": (0.3, 0.55),
+          "kitchen_base": (0.7, 0.9), "kitchen_wall": (0.3, 0.9)}
 
 #: Width range (metres) of every form and column count.
 WIDTH = {("cabinet", 1): (0.4, 0.9), ("cabinet", 2): (0.8, 1.4), ("tall", 1): (0.3, 0.6),
          ("wardrobe", 1): (0.6, 1.2), ("wardrobe", 2): (1.0, 1.6),
          ("sideboard", 2): (1.2, 1.6), ("sideboard", 3): (1.5, 2.0), ("cube", 1): (0.3, 0.6),
-         ("chest", 1): (0.5, 1.1)}
+         ("chest", 1): (0.5, 1.1), ("kitchen_base", 1): (0.3, 0.9),
+         ("kitchen_base", 2): (0.8, 1.2), ("kitchen_wall", 1): (0.3, 0.9),
+         ("kitchen_wall", 2): (0.6, 1.0)}
 
 #: Depth range (metres) of every form.
 DEPTH = {"cabinet": (0.35, 0.6), "tall": (0.3, 0.45), "wardrobe": (0.5, 0.65),
-         "sideboard": (0.4, 0.5), "cube": (0.3, 0.45), "chest": (0.3, 0.5)}
+         "sideboard": (0.4, 0.5), "cube": (0.3, 0.45), "chest": (0.3, 0.5),
+         "kitchen_base": (0.5, 0.62), "kitchen_wall": (0.28, 0.37)}
 
 #: Leg height range (metres) under every form.
 LEGS = {"cabinet": (0.08, 0.22), "sideboard": (0.1, 0.25), "cube": (0.05, 0.12),
-        "chest": (0.04, 0.1)}
+        "chest": (0.04, 0.1), "kitchen_base": (0.1, 0.15)}
 
 #: Most parts of a cabinet: the fronts give up inner shelves, then drawers, to stay below.
 MAX_PARTS = 20
