@@ -105,6 +105,7 @@ class ModelBank:
         self.unary_norms = squared_norms(self.unary)
         self.u_alpha = np.vstack(u_alpha).astype(DTYPE) if unary else np.zeros((0, nf), DTYPE)
         self.whole, self.whole_valid = padded(whole, nf)
+        self.whole_norms = squared_norms(self.whole)
         self.w_alpha = np.vstack(w_alpha)
         self.pairs, self.pairs_valid = padded(pairs, nb)
         self.pairs_norms = squared_norms(self.pairs)
@@ -160,7 +161,7 @@ class ModelBank:
         # the whole (partial) shape is a fixed context patch of uniform weight: constant terms
         H_whole = np.broadcast_to(prepared.whole.reshape(nf, BINS), (len(self.models), nf, BINS))
         u_whole = ((H_whole - nearest(self.whole, self.whole_valid, H_whole.astype(DTYPE),
-                                      ex_whole)) ** 2).sum(axis=2) / 2
+                                      ex_whole, self.whole_norms)) ** 2).sum(axis=2) / 2
         first, second, own = self.first, self.second, self.own
         bterms = np.zeros((len(first), len(BINARY)))
         for step in range(STEPS + 1):

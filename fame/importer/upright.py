@@ -296,12 +296,15 @@ def candidate_features(geom, axis: str) -> np.ndarray:
     rot = UP_ROTATIONS[axis]
     v = geom.vertices @ rot.T
     lo, hi = v.min(axis=0), v.max(axis=0)
+    width = np.sort(hi[:2] - lo[:2])
     frame = SimpleNamespace(lo=lo, hi=hi, height=max(hi[2] - lo[2], 1e-300), diag=geom.diagonal,
-                            width=np.sort(hi[:2] - lo[:2]))
+                            width=width,
+                            footprint=max(width[0] * width[1], 1e-12 * geom.diagonal ** 2))
+    heights = geom.triangles @ rot[2]
     values = {**support_features(geom, v, geom.triangles @ rot.T, rot @ geom.com, frame),
-              **mass_features(geom.triangles @ rot[2], geom.areas, rot @ geom.com, frame),
+              **mass_features(heights, geom.areas, rot @ geom.com, frame),
               **heightmap_features(geom.samples @ rot.T, frame),
-              **level_features(geom.triangles @ rot[2], geom.normals @ rot[2], geom.areas, frame),
+              **level_features(heights, geom.normals @ rot[2], geom.areas, frame),
               **symmetry_features(geom.symmetry, rot)}
     return np.array([values[name] for name in FEATURES])
 
@@ -318,14 +321,15 @@ def support_features(geom, v, tri, com, frame) -> dict:
     com : numpy.ndarray
         Turned centre of mass.
     frame : types.SimpleNamespace
-        ``lo``, ``hi``, ``height``, ``diag`` and sorted footprint ``width``.
+        ``lo``, ``hi``, ``height``, ``diag``, sorted footprint ``width`` and
+        ``footprint`` (its area, at least ``1e-12 * diag ** 2``).
     """
     diag = frame.diag
     band = frame.lo[2] + CONTACT_BAND * diag
     ground = v[:, 2] <= band
     poly = convex_polygon(v[ground, :2])
     hull_area = polygon_area(poly)
-    footprint = max(frame.width[0] * frame.width[1], 1e-12 * diag ** 2)
+    footprint = frame.footprint
     margin = signed_margin(com[:2], poly)
     bottom = projected_area(tri[(tri[:, :, 2] <= band).all(axis=1)])
     top = projected_area(tri[(tri[:, :, 2] >= frame.hi[2] - CONTACT_BAND * diag).all(axis=1)])
@@ -437,7 +441,7 @@ def level_features(heights, normal_z, areas, frame) -> dict:
         most 1. An upright bookcase has several levels; on its side its
         boards stand vertical and it has none.
     """
-    footprint = max(frame.width[0] * frame.width[1], 1e-12 * frame.diag ** 2)
+    footprint = frame.footprint
     h = (heights.mean(axis=1) - frame.lo[2]) / frame.height
     inner = (np.abs(normal_z) > HORIZONTAL) & (h > MASS_BAND) & (h < 1 - MASS_BAND)
     slices = np.bincount(np.minimum((h[inner] * LEVEL_SLICES).astype(int), LEVEL_SLICES - 1),
