@@ -3,6 +3,7 @@
 # schemas/config.schema.yaml.
 from snakemake.utils import min_version, validate
 
+from fame.schemas import coerce_strings
 from fame.schemas import validate as check
 
 
@@ -14,8 +15,10 @@ min_version("9.0")
 configfile: "config.yaml"
 
 
-# One clear line for a bad config (file, field, expectation), then Snakemake's
-# own validation, which also fills in the schema's defaults.
+# Numbers and booleans given in a nested --config mapping arrive as strings;
+# then one clear line for a bad config (file, field, expectation), then
+# Snakemake's own validation, which also fills in the schema's defaults.
+coerce_strings(config, "config")
 check(config, "config", "config.yaml")
 validate(config, "schemas/config.schema.yaml")
 

@@ -29,6 +29,56 @@ def load_schema(name: str) -> dict:
     return yaml.safe_load((SCHEMA_DIR / f"{name}.schema.yaml").read_text())
 
 
+#: JSON Schema scalar types that a command-line string may stand for.
+_SCALARS = {"integer": lambda v: isinstance(v, int) and not isinstance(v, bool),
+            "number": lambda v: isinstance(v, (int, float)) and not isinstance(v, bool),
+            "boolean": lambda v: isinstance(v, bool)}
+
+
+def _scalar_types(schema: dict) -> list:
+    types = schema.get("type", [])
+    types = [types] if isinstance(types, str) else list(types)
+    for alternative in schema.get("anyOf", []) + schema.get("oneOf", []):
+        types += _scalar_types(alternative)
+    return [t for t in types if t in _SCALARS]
+
+
+def coerce_strings(data, name: str):
+    """Turn strings where schema ``name`` asks for a number or a boolean into one.
+
+    Snakemake's ``--config`` keeps the values of a nested mapping as strings
+    (``--config models='{heldout_count: 6}'`` gives ``"6"``). A string that
+    reads (as YAML) as a value of a type its field allows is replaced by that
+    value; every other value is left as it is, for :func:`validate` to judge.
+
+    Returns
+    -------
+    The data, changed in place where it is a mapping.
+    """
+    import yaml
+
+    def walk(value, schema):
+        if isinstance(value, dict):
+            props = schema.get("properties", {})
+            for key in value:
+                if key in props:
+                    value[key] = walk(value[key], props[key])
+            return value
+        if isinstance(value, list) and isinstance(schema.get("items"), dict):
+            return [walk(v, schema["items"]) for v in value]
+        types = _scalar_types(schema) if isinstance(value, str) else []
+        if types and "string" not in schema.get("type", []):
+            try:
+                parsed = yaml.safe_load(value)
+            except yaml.YAMLError:
+                return value
+            if any(_SCALARS[t](parsed) for t in types):
+                return parsed
+        return value
+
+    return walk(data, load_schema(name))
+
+
 def validate(data, name: str, path=None) -> None:
     """Validate ``data`` against schema ``name``.
 

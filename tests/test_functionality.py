@@ -165,6 +165,22 @@ def test_up_height_tells_a_closed_top_from_an_open_floor():
     assert np.mean(up < 2 / 8) > 0.9, "the floor faces up in the bottom quarter"
 
 
+def test_a_quarter_turn_about_the_up_axis_changes_no_score(training):
+    """Horizontal properties follow the footprint, so a shelf turned 90 degrees scores the same."""
+    shape = generate("shelf", 1, 0)
+    cloud = sample_points(shape, 1024)
+    turn = np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
+    turned = PointCloud(cloud.points @ turn.T, cloud.normals @ turn.T, cloud.part)
+    props, props_turned = ShapeProperties.from_cloud(cloud), ShapeProperties.from_cloud(turned)
+    extent = np.ptp(cloud.points[:, :2], axis=0)
+    assert extent[0] > extent[1], "the shelf is wider along x, so the turn swaps the axes"
+    assert np.allclose(props.features()[1], props_turned.features()[1])
+    before = score_shape(training["models"], props)["categories"]
+    after = score_shape(training["models"], props_turned)["categories"]
+    for category, result in before.items():
+        assert after[category]["raw"] == pytest.approx(result["raw"], abs=1e-4), category
+
+
 def test_nearest_takes_one_training_descriptor_per_group():
     from fame.functionality.bank import nearest
 

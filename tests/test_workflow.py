@@ -106,6 +106,16 @@ def test_bad_config_is_one_clear_error(workdir):
     assert "config.yaml [preprocess/points]: does not match config schema: 'many' is not of type 'integer'" in out
 
 
+def test_nested_command_line_config_takes_numbers(workdir):
+    """Snakemake passes a nested --config mapping as strings; numbers are read as numbers."""
+    run = snakemake(workdir, "-n", "--config", "preprocess={points: 512, contact_threshold: 0.02}")
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    bad = snakemake(workdir, "-n", "--config", "preprocess={points: many}")
+    assert bad.returncode != 0
+    assert "[preprocess/points]: does not match config schema: 'many' is not of type 'integer'" \
+        in bad.stdout + bad.stderr
+
+
 def test_bad_parent_fails_its_job_only(workdir):
     bad = workdir / "parents" / "chair_a.json"
     data = json.loads(bad.read_text())

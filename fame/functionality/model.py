@@ -24,7 +24,7 @@ import numpy as np
 
 from .bank import ModelBank
 from .descriptors import BINARY, BINS, DTYPE, Evaluation
-from .properties import NAMES
+from .properties import NAMES, footprint_axes
 
 #: Points sub-sampled for binary descriptors.
 PAIR_SAMPLES = 48
@@ -34,7 +34,7 @@ PATCH_SHARE = 0.5
 #: Least share of points a functional space may hold and still be free.
 SPACE_TOLERANCE = 0.03
 #: Model format version.
-VERSION = 7
+VERSION = 8
 
 
 def unary_onehot(features):
@@ -52,13 +52,18 @@ def pair_sample(n, count=PAIR_SAMPLES):
 
 
 def pair_onehot(points, sample):
-    """One-hot bins ``(s * s, len(BINARY) * BINS)`` of the binary properties of sampled pairs."""
+    """One-hot bins ``(s * s, len(BINARY) * BINS)`` of the binary properties of sampled pairs.
+
+    ``delta_lateral`` and ``delta_depth`` are taken along the longer and the
+    shorter side of the footprint of ``points``, as the unary properties are
+    (:func:`fame.functionality.properties.footprint_axes`).
+    """
     p = points[sample]
     lo, hi = points.min(axis=0), points.max(axis=0)
     height = max(hi[2] - lo[2], 1e-12)
     diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
     dz = (p[None, :, 2] - p[:, None, 2]) / height  # in [-1, 1]
-    delta = np.abs(p[None, :, :2] - p[:, None, :2]) / diag
+    delta = (np.abs(p[None, :, :2] - p[:, None, :2]) / diag)[..., footprint_axes(points)]
     values = np.stack([(dz + 1) / 2, np.linalg.norm(delta, axis=2), delta[..., 0],
                        delta[..., 1]], axis=-1).reshape(-1, len(BINARY))
     bins = np.minimum((values.clip(0, 1) * BINS).astype(int), BINS - 1)

@@ -11,6 +11,12 @@ of the height it lies and whether it faces up. A histogram of one property at
 a time cannot tell an upward face at the top (a closed cabinet's top) from one
 at the bottom inside (a basket's floor): the height and normal histograms are
 the same; ``up_height`` tells them apart.
+
+The horizontal properties are taken in the shape's footprint frame: ``lateral``
+along the longer side of the kept points' footprint, ``depth`` along the
+shorter (:func:`footprint_axes`). Real files put a bookcase's width along x or
+along y as it happens; in this frame a quarter turn about the up axis leaves
+every property, and so every score, unchanged.
 """
 
 from __future__ import annotations
@@ -55,6 +61,18 @@ def local_shape(points, k=NEIGHBOURS):
     top = np.maximum(lam[:, 0], 1e-18)
     return np.stack([(lam[:, 0] - lam[:, 1]) / top, (lam[:, 1] - lam[:, 2]) / top,
                      lam[:, 2] / top], axis=1)
+
+
+def footprint_axes(points) -> list:
+    """The horizontal axes of ``points``, the longer side of their footprint first.
+
+    Returns
+    -------
+    list of int
+        ``[0, 1]`` if the x extent is at least the y extent, else ``[1, 0]``.
+    """
+    extent = np.ptp(np.asarray(points)[:, :2], axis=0)
+    return [1, 0] if extent[1] > extent[0] else [0, 1]
 
 
 @dataclass
@@ -109,7 +127,8 @@ class ShapeProperties:
             Columns :data:`NAMES` for the kept points; height is relative to the
             kept points' vertical extent; radial, lateral (|x|) and depth (|y|)
             distances from the vertical axis through their centre are relative to
-            half their bounding-box diagonal; ``up_height`` is one of eight
+            half their bounding-box diagonal, lateral along the longer side of
+            the footprint and depth along the shorter (:func:`footprint_axes`); ``up_height`` is one of eight
             values, ``(2 q + u + 1/2) / 8`` for the height quarter ``q`` and
             ``u`` = 1 when the normal's vertical part exceeds :data:`FACING_UP`
             (one bin each when ``BINS`` is 8).
@@ -120,7 +139,7 @@ class ShapeProperties:
         height = (pts[:, 2] - lo[2]) / max(hi[2] - lo[2], 1e-12)
         diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
         centre = (lo[:2] + hi[:2]) / 2
-        offset = np.abs(pts[:, :2] - centre) / diag * 2
+        offset = (np.abs(pts[:, :2] - centre) / diag * 2)[:, footprint_axes(pts)]
         radial = np.linalg.norm(offset, axis=1)
         quarter = np.minimum((height * UP_HEIGHT_QUARTERS).astype(int), UP_HEIGHT_QUARTERS - 1)
         up = self.normals[mask][:, 2] > FACING_UP
