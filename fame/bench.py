@@ -118,7 +118,8 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
     """Seconds to learn every category model from the library the workflow built.
 
     Each category is one job, as in the workflow (read the training examples,
-    learn the model), run on ``workers`` processes like ``snakemake --cores 2``.
+    learn the model), run on ``workers`` single-threaded processes like
+    ``snakemake --cores 2`` (:func:`fame.parallel.job_pool`).
 
     Returns
     -------
@@ -127,12 +128,11 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
         ``examples`` and ``workers``.
     """
     import time
-    from concurrent.futures import ProcessPoolExecutor
-    from multiprocessing import get_context
 
     import yaml
 
     from .errors import FameError
+    from .parallel import job_pool
     from .vocab import CATEGORIES
 
     kinds = yaml.safe_load(Path(config).read_text())["library"]["kinds"]
@@ -145,7 +145,7 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
     walls, per_job, examples = [], {}, 0
     for _ in range(repeats):
         start = time.perf_counter()
-        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+        with job_pool(workers) as pool:
             for category, examples, seconds in pool.map(_train_one, jobs):
                 per_job.setdefault(category, []).append(seconds)
         walls.append(time.perf_counter() - start)

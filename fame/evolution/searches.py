@@ -69,12 +69,9 @@ def evolved_searches(results="results", generations=(1, 2), models_dir=None, wor
     share the offspring; each offspring's searches run one after the other in
     one process, so their seconds compare.
     """
-    import multiprocessing
-    import os
-    from concurrent.futures import ProcessPoolExecutor
-
     from ..functionality.experiment import RUNS
     from ..functionality.matching import COMBINATORIAL_MAX_UNITS, shape_units
+    from ..parallel import job_pool
 
     models_dir = models_dir or Path(results) / "models"
     tasks, skipped = [], []
@@ -84,11 +81,8 @@ def evolved_searches(results="results", generations=(1, 2), models_dir=None, wor
             skipped.append({"id": shape.id, "units": units})
         else:
             tasks.append((shape, props, graph, models_dir))
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ.setdefault(var, "1")
     rows = []
-    spawn = multiprocessing.get_context("spawn")  # fresh workers read the thread settings
-    with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=spawn) as pool:
+    with job_pool(workers) as pool:
         for row in pool.map(_search_one, tasks):
             rows.append(row)
             if log:

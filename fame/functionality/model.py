@@ -63,7 +63,7 @@ def pair_onehot(points, sample):
     height = max(hi[2] - lo[2], 1e-12)
     diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
     dz = (p[None, :, 2] - p[:, None, 2]) / height  # in [-1, 1]
-    delta = (np.abs(p[None, :, :2] - p[:, None, :2]) / diag)[..., footprint_axes(points)]
+    delta = (np.abs(p[None, :, :2] - p[:, None, :2]) / diag)[..., footprint_axes(hi - lo)]
     values = np.stack([(dz + 1) / 2, np.linalg.norm(delta, axis=2), delta[..., 0],
                        delta[..., 1]], axis=-1).reshape(-1, len(BINARY))
     bins = np.minimum((values.clip(0, 1) * BINS).astype(int), BINS - 1)

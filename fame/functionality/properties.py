@@ -63,15 +63,19 @@ def local_shape(points, k=NEIGHBOURS):
                      lam[:, 2] / top], axis=1)
 
 
-def footprint_axes(points) -> list:
-    """The horizontal axes of ``points``, the longer side of their footprint first.
+def footprint_axes(extent) -> list:
+    """The horizontal axes, the longer side of the footprint first.
+
+    Parameters
+    ----------
+    extent : (3,) float
+        The bounding-box size of the points (``max - min`` per axis).
 
     Returns
     -------
     list of int
         ``[0, 1]`` if the x extent is at least the y extent, else ``[1, 0]``.
     """
-    extent = np.ptp(np.asarray(points)[:, :2], axis=0)
     return [1, 0] if extent[1] > extent[0] else [0, 1]
 
 
@@ -139,7 +143,7 @@ class ShapeProperties:
         height = (pts[:, 2] - lo[2]) / max(hi[2] - lo[2], 1e-12)
         diag = max(float(np.linalg.norm(hi - lo)), 1e-12)
         centre = (lo[:2] + hi[:2]) / 2
-        offset = (np.abs(pts[:, :2] - centre) / diag * 2)[:, footprint_axes(pts)]
+        offset = (np.abs(pts[:, :2] - centre) / diag * 2)[:, footprint_axes(hi - lo)]
         radial = np.linalg.norm(offset, axis=1)
         quarter = np.minimum((height * UP_HEIGHT_QUARTERS).astype(int), UP_HEIGHT_QUARTERS - 1)
         up = self.normals[mask][:, 2] > FACING_UP
