@@ -35,12 +35,13 @@ _SCALARS = {"integer": lambda v: isinstance(v, int) and not isinstance(v, bool),
             "boolean": lambda v: isinstance(v, bool)}
 
 
-def _scalar_types(schema: dict) -> list:
+def _types(schema: dict) -> list:
+    """Every JSON type a schema allows, its ``anyOf`` and ``oneOf`` alternatives included."""
     types = schema.get("type", [])
     types = [types] if isinstance(types, str) else list(types)
     for alternative in schema.get("anyOf", []) + schema.get("oneOf", []):
-        types += _scalar_types(alternative)
-    return [t for t in types if t in _SCALARS]
+        types += _types(alternative)
+    return types
 
 
 def coerce_strings(data, name: str):
@@ -66,13 +67,14 @@ def coerce_strings(data, name: str):
             return value
         if isinstance(value, list) and isinstance(schema.get("items"), dict):
             return [walk(v, schema["items"]) for v in value]
-        types = _scalar_types(schema) if isinstance(value, str) else []
-        if types and "string" not in schema.get("type", []):
+        types = _types(schema) if isinstance(value, str) else []
+        scalars = [t for t in types if t in _SCALARS]
+        if scalars and "string" not in types:
             try:
                 parsed = yaml.safe_load(value)
             except yaml.YAMLError:
                 return value
-            if any(_SCALARS[t](parsed) for t in types):
+            if any(_SCALARS[t](parsed) for t in scalars):
                 return parsed
         return value
 

@@ -129,11 +129,11 @@ class ShapeProperties:
             Which points of the shape are kept.
         features : (k, len(NAMES)) float
             Columns :data:`NAMES` for the kept points; height is relative to the
-            kept points' vertical extent; radial, lateral (|x|) and depth (|y|)
-            distances from the vertical axis through their centre are relative to
-            half their bounding-box diagonal, lateral along the longer side of
-            the footprint and depth along the shorter (:func:`footprint_axes`); ``up_height`` is one of eight
-            values, ``(2 q + u + 1/2) / 8`` for the height quarter ``q`` and
+            kept points' vertical extent; radial, lateral and depth distances
+            from the vertical axis through their centre are relative to half
+            their bounding-box diagonal, lateral along the longer side of the
+            footprint and depth along the shorter (:func:`footprint_axes`);
+            ``up_height`` is one of eight values, ``(2 q + u + 1/2) / 8`` for the height quarter ``q`` and
             ``u`` = 1 when the normal's vertical part exceeds :data:`FACING_UP`
             (one bin each when ``BINS`` is 8).
         """

@@ -300,8 +300,9 @@ def candidate_features(geom, axis: str) -> np.ndarray:
     frame = SimpleNamespace(lo=lo, hi=hi, height=max(hi[2] - lo[2], 1e-300), diag=geom.diagonal,
                             width=width,
                             footprint=max(width[0] * width[1], 1e-12 * geom.diagonal ** 2))
-    heights = geom.triangles @ rot[2]
-    values = {**support_features(geom, v, geom.triangles @ rot.T, rot @ geom.com, frame),
+    tri = geom.triangles @ rot.T
+    heights = tri[:, :, 2]
+    values = {**support_features(geom, v, tri, rot @ geom.com, frame),
               **mass_features(heights, geom.areas, rot @ geom.com, frame),
               **heightmap_features(geom.samples @ rot.T, frame),
               **level_features(heights, geom.normals @ rot[2], geom.areas, frame),
