@@ -30,6 +30,7 @@ include: "rules/models.smk"
 include: "rules/matching.smk"
 include: "rules/gallery.smk"
 include: "rules/evolve.smk"
+include: "rules/augment.smk"
 
 
 rule all:

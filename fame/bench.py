@@ -96,6 +96,8 @@ def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = Fa
         return bench_evolution(repeats=repeats)
     if what == "training":
         return bench_training(repeats)
+    if what == "segment":
+        return bench_segment(repeats)
     return {"preprocess": bench_preprocess, "score": bench_score,
             "matching": bench_matching, "lfd": bench_lfd}[what](repeats)
 
@@ -152,6 +154,46 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
     return {"wall_s": round(statistics.median(walls), 1), "repeats": repeats, "workers": workers,
             "examples": examples,
             "job_s": {c: round(statistics.median(v), 1) for c, v in per_job.items()}}
+
+
+def bench_segment(repeats: int = 3, shapes: int = 1000, model="results/augment/chair/augmented.pt",
+                  library="results/library/chair") -> dict:
+    """Seconds for ``fame segment`` on ``shapes`` shapes of 2048 points (CPU unless a GPU is
+    present): reading the set, normalising, predicting and writing the predictions.
+
+    The set is the library's chairs sampled again and again with new seeds
+    until it has ``shapes`` shapes; the model is the experiment's augmented
+    chair model (``snakemake augment`` makes it).
+    """
+    import numpy as np
+
+    from .augment.clouds import cloud_set, write_set
+    from .augment.pointnet import device_of
+    from .augment.segment import segment_file
+    from .errors import FameError
+    from .render import shape_files
+    from .shape import load_shape
+
+    if not Path(model).is_file():
+        raise FameError("no model to benchmark (run snakemake augment first)", model)
+    base = [load_shape(f) for f in shape_files(library)]
+    rounds = -(-shapes // len(base))
+    parts = [cloud_set(base, "chair", 2048, seed=k * len(base)) for k in range(rounds)]
+    data = {k: np.concatenate([p[k] for p in parts])[:shapes] for k in ("points", "labels")}
+    data.update(label_names=parts[0]["label_names"], category=parts[0]["category"],
+                shape_ids=np.array([f"s{i:05d}" for i in range(shapes)]))
+    times, result = [], None
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench.npz"
+        write_set(data, path, h5=False)
+        for _ in range(repeats):
+            start = time.perf_counter()
+            result = segment_file(model, path)
+            times.append(time.perf_counter() - start)
+    return {"segment_s": round(statistics.median(times), 2), "predict_s": result["seconds"],
+            "shapes": shapes, "points": 2048, "repeats": repeats,
+            "accuracy_on_library_chairs": result["accuracy"],
+            "device": device_of()}
 
 
 def bench_score(repeats: int = 5, models_dir="results/models") -> dict:

@@ -256,6 +256,33 @@ def cmd_select(args):
     print(f"wrote {path}: {len(args.ids)} parents of generation {args.generation + 1}")
 
 
+def cmd_export_points(args):
+    from .augment.clouds import export
+
+    summary = export(args.shapes, args.category, args.output, args.points, args.seed,
+                     h5=not args.no_h5)
+    print(json.dumps(summary, indent=None if args.json else 1))
+
+
+def cmd_pointnet_train(args):
+    from .augment.pointnet import Settings
+    from .augment.segment import train_files
+
+    settings = Settings.from_dict({k: v for k, v in {
+        "steps": args.steps, "batch": args.batch, "points": args.points, "lr": args.lr,
+        "encoder": args.encoder, "head": args.head}.items() if v is not None})
+    result = train_files(args.train, args.out, settings, args.seed, args.device, args.threads,
+                         log=lambda m: print(m, file=sys.stderr))
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
+def cmd_segment(args):
+    from .augment.segment import segment_file
+
+    result = segment_file(args.model, args.input, args.output, args.device)
+    print(json.dumps(result, indent=None if args.json else 1))
+
+
 def parser() -> argparse.ArgumentParser:
     """The argument parser of the ``fame`` command."""
     p = argparse.ArgumentParser(prog="fame", description=__doc__.splitlines()[0])
@@ -385,9 +412,52 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--results", default="results", help="the results folder, to check the ids")
     s.set_defaults(func=cmd_select)
 
+    s = sub.add_parser("export-points", help="labelled point clouds of shapes (.npz and its "
+                                             "HDF5 copy) for part segmentation")
+    s.add_argument("shapes", nargs="+", help="ID.json files and/or folders of shapes")
+    s.add_argument("--category", required=True, choices=["chair", "table"],
+                   help="whose segmentation classes label the points")
+    s.add_argument("-o", "--output", required=True, help="the .npz to write (X.h5 beside it)")
+    s.add_argument("--points", type=int, default=2048, help="points per shape")
+    s.add_argument("--seed", type=int, default=0, help="shape i is sampled with seed + i")
+    s.add_argument("--no-h5", action="store_true", help="write no HDF5 copy")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_export_points)
+
+    s = sub.add_parser("pointnet", help="PointNet part segmentation")
+    pn = s.add_subparsers(dest="pointnet_command", required=True)
+    t = pn.add_parser("train", help="train PointNet on cloud sets (.npz with labels)")
+    t.add_argument("--train", nargs="+", required=True, help="cloud sets; their classes are "
+                                                             "matched by label_names")
+    t.add_argument("--out", required=True, help="the model file to write (MODEL.pt)")
+    t.add_argument("--steps", type=int, default=None, help="gradient steps (default 400)")
+    t.add_argument("--batch", type=int, default=None, help="shapes per step (default 16)")
+    t.add_argument("--points", type=int, default=None,
+                   help="points drawn per shape and step (default 512)")
+    t.add_argument("--lr", type=float, default=None, help="learning rate (default 0.002)")
+    t.add_argument("--encoder", type=int, nargs="+", default=None,
+                   help="widths of the shared MLP (default 64 128 256; the paper 64 128 1024)")
+    t.add_argument("--head", type=int, nargs="+", default=None,
+                   help="widths of the per-point head (default 256 128; the paper 512 256 128)")
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when present)")
+    t.add_argument("--threads", type=int, default=None, help="CPU threads (default: torch's)")
+    t.add_argument("--json", action="store_true", help="one line of JSON")
+    t.set_defaults(func=cmd_pointnet_train)
+
+    s = sub.add_parser("segment", help="segment a cloud set with a PointNet model; with labels "
+                                       "in the set, its accuracy and per-class IoU")
+    s.add_argument("--model", required=True, help="MODEL.pt from fame pointnet train")
+    s.add_argument("--input", required=True, help="cloud set (.npz)")
+    s.add_argument("-o", "--output", default=None,
+                   help="where the predictions go (default X.segmented.npz beside the input)")
+    s.add_argument("--device", default=None, help="cpu or cuda (default: cuda when present)")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_segment)
+
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd",
-                                    "evolution", "evolved-searches", "training"],
+                                    "evolution", "evolved-searches", "training", "segment"],
                    help="score and matching read the models of results/models, training the "
                         "library of results/ (run snakemake first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")

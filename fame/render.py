@@ -388,52 +388,57 @@ def _legend_name(label) -> str:
     return "unlabeled" if label is None else label
 
 
-def _legend_rows(labels, width: float, font) -> list:
-    """Split legend entries into rows that fit in ``width`` pixels.
+def legend_entries(labels) -> list:
+    """Legend entries ``(name, rgb)`` of functionality labels (``None``: unlabeled)."""
+    return [(_legend_name(label), label_colour(label)) for label in labels]
+
+
+def _legend_rows(entries, width: float, font) -> list:
+    """Split legend entries ``(name, rgb)`` into rows that fit in ``width`` pixels.
 
     Returns
     -------
-    list of list of (label, float)
+    list of list of ((name, rgb), float)
         Each entry with its width (swatch, gap and text).
     """
     swatch = _line_height(font) * 0.7
     gap = swatch * 1.6
     rows, row, used = [], [], 0.0
-    for label in labels:
-        w = swatch * 1.4 + font.getlength(_legend_name(label))
+    for entry in entries:
+        w = swatch * 1.4 + font.getlength(entry[0])
         if row and used + gap + w > width:
             rows.append(row)
             row, used = [], 0.0
         used += (gap if row else 0.0) + w
-        row.append((label, w))
+        row.append((entry, w))
     if row:
         rows.append(row)
     return rows
 
 
-def _legend_height(labels, width: float, font) -> int:
-    """Return the height in pixels of the legend strip for ``labels``."""
-    if not labels:
+def _legend_height(entries, width: float, font) -> int:
+    """Return the height in pixels of the legend strip for ``entries``."""
+    if not entries:
         return 0
-    rows = _legend_rows(labels, width - 2 * _line_height(font), font)
+    rows = _legend_rows(entries, width - 2 * _line_height(font), font)
     return len(rows) * _line_height(font) + _line_height(font) // 2
 
 
-def _draw_legend(draw, labels, left: float, top: float, width: float, font) -> None:
-    """Draw the legend centred in a strip of ``width`` pixels starting at ``(left, top)``."""
+def _draw_legend(draw, entries, left: float, top: float, width: float, font) -> None:
+    """Draw the legend entries ``(name, rgb)`` centred in a strip of ``width`` pixels
+    starting at ``(left, top)``."""
     lh = _line_height(font)
     swatch = lh * 0.7
     gap = swatch * 1.6
-    for r, row in enumerate(_legend_rows(labels, width - 2 * lh, font)):
+    for r, row in enumerate(_legend_rows(entries, width - 2 * lh, font)):
         total = sum(w for _, w in row) + gap * (len(row) - 1)
         x = left + (width - total) / 2
         mid = top + lh // 4 + r * lh + lh / 2
-        for label, w in row:
-            colour = tuple(int(round(c * 255)) for c in label_colour(label))
+        for (name, rgb), w in row:
+            colour = tuple(int(round(c * 255)) for c in rgb)
             draw.rectangle([x, mid - swatch / 2, x + swatch, mid + swatch / 2], fill=colour,
                            outline=_MUTED)
-            draw.text((x + swatch * 1.4, mid), _legend_name(label), font=font, fill=_INK,
-                      anchor="lm")
+            draw.text((x + swatch * 1.4, mid), name, font=font, fill=_INK, anchor="lm")
             x += w + gap
 
 
@@ -486,7 +491,7 @@ def _check_pixels(value, name: str) -> int:
     return value
 
 
-def _sheet_layout(shapes, columns, tile, title, captions) -> dict:
+def _sheet_layout(shapes, columns, tile, title, captions, legend=None) -> dict:
     """Compute the geometry of a contact sheet (see :func:`render_sheet`)."""
     rows, cols = sheet_grid(len(shapes), columns)
     tile = _check_pixels(tile, "tile")
@@ -496,7 +501,7 @@ def _sheet_layout(shapes, columns, tile, title, captions) -> dict:
     caption_h = _line_height(fonts[0]) + 4
     extra = max((len(_caption_lines(c)) for c in captions), default=0)
     caption_h += extra * _line_height(fonts[1])
-    labels = labels_present(shapes)
+    labels = legend_entries(labels_present(shapes)) if legend is None else list(legend)
     title_h = _line_height(title_font) + 8 if title else 0
     legend_h = _legend_height(labels, cols * tile, fonts[0]) + 4
     return {"rows": rows, "cols": cols, "tile": tile, "captions": captions, "fonts": fonts,
@@ -591,7 +596,7 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
 
     size = _check_pixels(size, "size")
     font = _font(_font_size(size))
-    labels = labels_present([shape])
+    labels = legend_entries(labels_present([shape]))
     band = min(_line_height(font) + _legend_height(labels, size, font) + 6, size // 2)
     with TileRenderer(size, size - band) as tiles:
         view = tiles.render(shape)
@@ -605,7 +610,8 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
 
 
 def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
-                 title: str | None = None, captions=None, overlays=None) -> None:
+                 title: str | None = None, captions=None, overlays=None,
+                 legend=None) -> None:
     """Draw many shapes as a grid contact sheet with one legend.
 
     Every tile is ``tile x tile`` pixels: the shape, fitted to the tile with the
@@ -631,7 +637,10 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     overlays : list, optional
         Per shape, ``(points, rgb)`` dots drawn over a ghost of it (see
         :meth:`TileRenderer.render`), e.g. functional patches; the legend still
-        lists the shapes' labels.
+        lists the shapes' labels unless ``legend`` is given.
+    legend : list of (str, tuple), optional
+        The legend's entries, ``(name, rgb)`` with RGB in 0..1, instead of the
+        shapes' labels (e.g. the classes the overlays' colours stand for).
 
     Raises
     ------
@@ -642,7 +651,7 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
     from PIL import Image, ImageDraw
 
     shapes = list(shapes)
-    lay = _sheet_layout(shapes, columns, tile, title, captions)
+    lay = _sheet_layout(shapes, columns, tile, title, captions, legend)
     tile, cols, top = lay["tile"], lay["cols"], lay["title_h"]
     image = Image.new("RGB", lay["size"], _BACKGROUND)
     with TileRenderer(tile, tile - lay["caption_h"]) as tiles:

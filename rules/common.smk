@@ -153,3 +153,50 @@ def evolution_targets():
     union = expand(f"{EVO}/evolved/{{name}}",
                    name=["ranked.json", "stats.json", "gallery.png", "lineage.png"])
     return [*gens, *union]
+
+
+# ------------------------------------------------------------------ augmentation
+from fame.augment.experiment import fraction_name
+
+AUGMENT = config["augment"]
+AUGMENT_CATEGORIES = sorted(AUGMENT["populations"])
+AUGMENT_PARENTS = {
+    c: resolve_parents(p["parents"], set(), AUGMENT["library_seed"],
+                       f"config [augment/populations/{c}]")
+    for c, p in AUGMENT["populations"].items()
+}
+for _c in AUGMENT_CATEGORIES:
+    if _c not in config["library"]["kinds"]:
+        raise ValueError(f"config [augment/populations/{_c}]: the standard set is the library's "
+                         f"{_c} shapes, but library.kinds does not list {_c}")
+if AUGMENT["library_seed"] == config["library"]["seed"]:
+    raise ValueError(f"config [augment/library_seed]: {AUGMENT['library_seed']} is the library "
+                     "seed of the standard set and the models; the populations need another")
+if AUGMENT["test_seed"] in (config["library"]["seed"], AUGMENT["library_seed"]):
+    raise ValueError(f"config [augment/test_seed]: {AUGMENT['test_seed']} is also the seed of the "
+                     "standard set or of the populations; test shapes must be apart from both")
+
+
+def augment_evolution_settings(category):
+    """The driver settings of a category's population (fame.evolution.driver.evolve)."""
+    pop = AUGMENT["populations"][category]
+    keys = ("seed", "group_max_added", "max_units", "shard_size")
+    return {**{k: EVOLUTION[k] for k in keys},
+            "generations": pop["generations"], "crossovers": pop["crossovers"],
+            "constraints": [sorted(pop["constraints"])] * pop["generations"],
+            "keep": len(AUGMENT_PARENTS[category]), "search": evolution_search(),
+            "deletions": AUGMENT["deletions"],
+            "fraction": config["diversity"]["fraction"], "rank_by": config["gallery"]["rank_by"]}
+
+
+def augment_run(category, fraction, seed):
+    """The model file of one training of the experiment."""
+    return f"results/augment/{category}/runs/{fraction_name(fraction)}_s{seed}.pt"
+
+
+def augment_targets():
+    """The experiment's summary, plot, kept models and figures."""
+    per = expand("results/augment/{c}/{name}", c=AUGMENT_CATEGORIES,
+                 name=["baseline.pt", "augmented.pt", "segmentations.png", "evolved.png",
+                       "test.png", "sets.json"])
+    return ["results/augment/summary.json", "results/augment/accuracy.png", *per]

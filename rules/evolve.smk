@@ -65,6 +65,7 @@ checkpoint crossover:
         group_max_added=EVOLUTION["group_max_added"],
         max_units=EVOLUTION["max_units"],
         shard_size=EVOLUTION["shard_size"],
+        deletions=EVOLUTION["deletions"],
     resources:
         mem_mb=1500,
         runtime=20,

@@ -220,6 +220,13 @@ properties:
         description: >-
           Candidates drawn per generation, with the seed, from every allowed move of every
           ordered pair of parents (all of them when they are fewer).
+      deletions:
+        type: boolean
+        default: false
+        description: >-
+          Also exchange every allowed part group for the null group of the partner, that is
+          delete it (Algorithm 1's null groups on both sides). Off by default: every evolution
+          figure of the README was made without deletions.
       keep:
         type: integer
         minimum: 2
@@ -289,6 +296,150 @@ properties:
         minimum: 1
         default: 24
         description: Offspring drawn in each generation's gallery and in the evolved gallery.
+  augment:
+    type: object
+    description: >-
+      The data-augmentation experiment (seed section 6.2; target `augment`): per category, a
+      population evolved under its functionality, PointNet trained on the standard set alone and
+      with shares of the evolved shapes, label accuracy on partial test shapes. Every key has a
+      default; the evolution settings not listed here (method, width, max_units, shard_size,
+      group_max_added, seed) are the evolution section's.
+    additionalProperties: false
+    default: {}
+    properties:
+      populations:
+        type: object
+        description: >-
+          Per category with segmentation classes (chair, table), the population evolved into the
+          category's training shapes.
+        propertyNames: {enum: [chair, table]}
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [parents, constraints, generations, crossovers]
+          properties:
+            parents:
+              type: array
+              minItems: 2
+              items: {type: string}
+              description: Library ids KIND_NNNN (drawn with library_seed), as evolution.parents.
+            constraints:
+              type: array
+              items: {$ref: "#/$defs/label"}
+              description: Labels every offspring must carry, in every generation.
+            generations:
+              type: integer
+              minimum: 1
+              description: Generations evolved; the best ranked, as many as the parents, breed the next.
+            crossovers:
+              type: integer
+              minimum: 1
+              description: Candidates drawn per generation.
+        default:
+          chair:
+            parents: [chair_0000, chair_0001, chair_0002, chair_0003, chair_0004, chair_0005,
+                      chair_0006, stool_0000, stool_0001, bench_0000, bench_0001, sofa_0000,
+                      sofa_0001, table_0000, desk_0000, cart_0000]
+            constraints: [sitting]
+            generations: 3
+            crossovers: 200
+          table:
+            parents: [table_0000, table_0001, table_0002, table_0003, table_0004, table_0005,
+                      table_0006, table_0007, table_0008, table_0009, desk_0000, desk_0001,
+                      stool_0000, bench_0000, tv_bench_0000]
+            constraints: [placement]
+            generations: 3
+            crossovers: 200
+      deletions:
+        type: boolean
+        default: true
+        description: >-
+          The populations' crossovers also delete allowed part groups (evolution.deletions), so the
+          evolved set holds shapes with parts missing, as the thesis's null groups make them.
+      library_seed:
+        type: integer
+        minimum: 0
+        default: 2
+        description: Seed of the populations' library ids (not library.seed, which is the standard set).
+      test_seed:
+        type: integer
+        minimum: 0
+        default: 4
+        description: >-
+          Library seed of the partial test shapes: neither the standard set's (library.seed), the
+          populations' (library_seed) nor the models' evaluation seeds (1, 3).
+      test_count:
+        type: integer
+        minimum: 1
+        default: 40
+        description: Partial test shapes per category.
+      max_removed:
+        type: integer
+        minimum: 1
+        default: 2
+        description: Most units (symmetry groups or lone parts) a test shape loses; at least one goes.
+      points:
+        type: integer
+        minimum: 16
+        default: 2048
+        description: Points sampled per shape of every set (the thesis's 2048).
+      fractions:
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 1}
+        default: [0, 0.25, 0.5, 0.75, 1]
+        description: Shares of the evolved set added to the standard set (nested subsets); the first is the baseline, the last the augmented model.
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        default: [0, 1, 2]
+        description: Training seeds (initial weights, batches, point draws); every fraction is trained once per seed.
+      device:
+        type: [string, "null"]
+        default: null
+        description: PyTorch device for training (cpu, cuda); null takes a GPU when one is present.
+      pointnet:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: PointNet's size and training (fame/augment/pointnet.py Settings).
+        properties:
+          encoder:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1}
+            default: [64, 128, 256]
+            description: Widths of the shared MLP whose last layer is max-pooled (the paper's 64, 128, 1024).
+          head:
+            type: array
+            minItems: 1
+            items: {type: integer, minimum: 1}
+            default: [256, 128]
+            description: Widths of the per-point head (the paper's 512, 256, 128).
+          steps:
+            type: integer
+            minimum: 1
+            default: 400
+            description: Gradient steps per training, the same for every training-set size.
+          batch:
+            type: integer
+            minimum: 1
+            default: 16
+            description: Shapes per step.
+          points:
+            type: integer
+            minimum: 16
+            default: 512
+            description: Points drawn from each shape at each step.
+          lr:
+            type: number
+            exclusiveMinimum: 0
+            default: 0.002
+            description: Adam's learning rate, halved at half and at three quarters of the steps.
 $defs:
   label:
     enum: [sitting, leaning, lying, placement, storage, grasping, rolling, rocking, hanging, support]

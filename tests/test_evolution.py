@@ -90,6 +90,37 @@ def test_replay_rebuilds_the_planned_offspring_exactly(population):
         assert again.to_json() == shapes[c["id"]].to_json()
 
 
+def test_deletions_remove_an_allowed_group_and_replay_exactly(population):
+    """The null group on the partner's side: the offspring is its target less one group."""
+    required = ["sitting"]
+    plain = X.moves(population, required)
+    with_deletions = X.moves(population, required, deletions=True)
+    deleted = [m for m in with_deletions if m["operation"] == "deletion"]
+    assert not [m for m in plain if m["operation"] == "deletion"]
+    assert len(with_deletions) == len(plain) + len(deleted) and deleted
+    assert all(m["incoming"] == [] for m in deleted)
+    data, shapes = X.plan(population, 1, required, len(with_deletions), 0, 14, deletions=True)
+    made = [c for c in data["candidates"] if c["status"] == "composed"
+            and c["move"]["operation"] == "deletion"]
+    assert made
+    for c in made:
+        shape, target = shapes[c["id"]], population[c["target"]].shape
+        assert set(shape.part_ids) == set(target.part_ids) - set(c["move"]["outgoing"])
+        assert shape.lineage["parents"][0] == c["target"]
+        assert "sitting" in labels_of(shape)
+        assert all(p.meta["source"]["shape"] for p in shape.parts)
+        again = X.replay(c, population, 1)
+        assert again.to_json() == shape.to_json()
+    # the same deletion drawn for two partners is one offspring, the other a duplicate
+    firsts = {}
+    for c in data["candidates"]:
+        if c["move"]["operation"] == "deletion":
+            firsts.setdefault((c["target"], tuple(c["move"]["outgoing"])), []).append(c)
+    repeated = [cs for cs in firsts.values() if len(cs) > 1 and cs[0]["status"] == "composed"]
+    assert repeated and all(c["status"] == "dropped" and c["reason"].startswith("duplicate")
+                            for cs in repeated for c in cs[1:])
+
+
 def test_constrained_plan_adds_missing_labels_to_every_offspring(population):
     required = ["grasping", "placement"]
     assert not set(required) <= labels_of(population["chair_0000"].shape)

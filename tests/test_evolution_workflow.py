@@ -26,13 +26,19 @@ def snakemake(workdir, *args, timeout=900):
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
 
 
-def write_config(workdir, **evolution):
+def small_config(kinds, count):
+    """The default config with a small library of ``kinds`` and nothing else to run."""
     config = yaml.safe_load((REPO / "config.yaml").read_text())
-    config["library"].update(kinds=["chair", "desk", "cart", "shelf"], count=2)
+    config["library"].update(kinds=list(kinds), count=count)
     config["inputs"] = []
     config["preprocess"]["contact_samples"] = 5000
     config["models"] = {"heldout_seed": 1, "heldout_count": 2, "real_data": False}
     config["matching"] = {"hybrids": None, "repeats": 1}
+    return config
+
+
+def write_config(workdir, **evolution):
+    config = small_config(["chair", "desk", "cart", "shelf"], 2)
     config["evolution"] = {"parents": PARENTS, "library_seed": 2, "generations": 1,
                            "crossovers": 16, "shard_size": 4, "keep": 2,
                            "method": "reverse-beam", "shown": 1, **evolution}

@@ -11,6 +11,8 @@ Modules, from the operators up:
 * :mod:`.selections`, :mod:`.settings`: the user's picks and the constraints.
 * :mod:`.evolved`, :mod:`.lineage`: the union of the generations, its statistics and family tree.
 * :mod:`.stages`: each workflow job on files (the scripts' one call).
+* :mod:`.driver`: a whole evolution in one process, from the same stages (the
+  augmentation experiment's populations).
 * :mod:`.benchmark`, :mod:`.searches`: ``fame bench evolution`` and ``evolved-searches``.
 
 The package never imports Snakemake; ``rules/evolve.smk`` is the workflow.

@@ -5,7 +5,9 @@ For every ordered pair of population shapes ``S_A != S_B``:
 * if ``S_A`` carries every label of ``L_user``, every part group ``g_A`` of
   ``S_A`` that carries no label of ``L_user`` is exchanged for every group
   ``g_B`` of ``S_B``, and every labeled ``g_B`` is inserted into ``S_A`` (the
-  null group on ``S_A``'s side);
+  null group on ``S_A``'s side); with ``deletions``, every such ``g_A`` is
+  also exchanged for the null group on ``S_B``'s side, that is deleted (off by
+  default: the evolution figures of the README were made without);
 * if labels are missing, the groups of ``S_B`` that carry a missing label are
   inserted into ``S_A`` or exchanged for an allowed ``g_A``; if ``S_B`` has none,
   ``S_A`` and ``S_B`` exchange groups as above. Every label still missing after
@@ -74,14 +76,15 @@ def offspring_id(generation: int, k: int) -> str:
 
 
 # ------------------------------------------------------------------ moves
-def moves(population: dict, required) -> list:
+def moves(population: dict, required, deletions: bool = False) -> list:
     """Every first step of every ordered pair, in a fixed order (see the module doc).
 
     Returns
     -------
     list of dict
         ``{"target", "partner", "operation", "outgoing", "incoming"}`` (part
-        lists; ``outgoing`` is ``None`` for an insertion).
+        lists; ``outgoing`` is ``None`` for an insertion, ``incoming`` empty
+        for a deletion).
     """
     required = set(required)
     out = []
@@ -99,12 +102,15 @@ def moves(population: dict, required) -> list:
                 if gb.labels:
                     out.append(_move(a, b, "insertion", None, gb))
                 out += [_move(a, b, "exchange", ga, gb) for ga in allowed]
+            if deletions and not missing:
+                out += [_move(a, b, "deletion", ga, None) for ga in allowed]
     return out
 
 
 def _move(a, b, operation, ga, gb) -> dict:
     return {"target": a, "partner": b, "operation": operation,
-            "outgoing": None if ga is None else list(ga.parts), "incoming": list(gb.parts)}
+            "outgoing": None if ga is None else list(ga.parts),
+            "incoming": [] if gb is None else list(gb.parts)}
 
 
 def draw(all_moves: list, budget: int, seed: int, generation: int) -> list:
@@ -187,6 +193,25 @@ class Builder:
         self.exchange(list(group.parts), donor, incoming, label,
                       f"insertion place taken by part {occupant}")
 
+    def delete(self, outgoing) -> None:
+        """Delete ``outgoing`` parts (an exchange for the null group).
+
+        Raises
+        ------
+        Dropped
+            If no part would be left.
+        """
+        keep = [pid for pid in self.shape.part_ids if pid not in set(outgoing)]
+        if not keep:
+            raise Dropped("deletion would leave no part")
+        from .compose import inherited
+
+        shape = self.shape.subset(keep, shape_id=self.id)
+        shape.parts = [inherited(p, self.shape.id, p.id) for p in shape.parts]
+        shape.lineage, shape.meta = {"placement": None}, {}
+        self._record(shape, max(self.shape.part_ids) + 1, None, [], "deletion", outgoing, None,
+                     None)
+
     def _allowed_holding(self, part_id):
         """The smallest allowed group of the target that holds ``part_id`` and is still whole."""
         present = set(self.shape.part_ids)
@@ -205,7 +230,8 @@ class Builder:
                 origin[pid] = donor.shape.id
         self.origin = origin
         self.outgoing_used |= set(outgoing or [])
-        step = {"operation": operation, "donor": donor.shape.id, "incoming": sorted(incoming),
+        step = {"operation": operation, "donor": None if donor is None else donor.shape.id,
+                "incoming": sorted(incoming),
                 "outgoing": sorted(outgoing) if outgoing is not None else None,
                 "label": label, "placement": shape.lineage["placement"]}
         if note:
@@ -216,7 +242,7 @@ class Builder:
     def lineage(self, generation: int, population: dict) -> dict:
         """The offspring's lineage: parents, operation, steps, parts per parent, generation."""
         parents = list(dict.fromkeys([self.target.shape.id] +
-                                     [s["donor"] for s in self.steps]))
+                                     [s["donor"] for s in self.steps if s["donor"]]))
         first = self.steps[0]
         return {"generation": generation, "parents": parents,
                 "operation": "+".join(s["operation"] for s in self.steps),
@@ -269,6 +295,8 @@ def build(move: dict, shape_id: str, population: dict, required, rng, pool: list
     first_label = _label_added(move["incoming"], b, missing_before)
     if move["operation"] == "insertion":
         builder.insert(b, move["incoming"], first_label)
+    elif move["operation"] == "deletion":
+        builder.delete(move["outgoing"])
     else:
         builder.exchange(move["outgoing"], b, move["incoming"], first_label)
     for label in sorted(required):
@@ -312,7 +340,7 @@ def _add_label(builder, label, partner, pool, population, rng) -> None:
 
 # ------------------------------------------------------------------ the plan
 def plan(population: dict, generation: int, required, budget: int, seed: int,
-         max_units: int, log=None):
+         max_units: int, log=None, deletions: bool = False):
     """The crossover plan of one generation and its composed offspring.
 
     Parameters
@@ -328,6 +356,8 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     seed : int
     max_units : int
         Most units (symmetry groups and lone parts) an offspring may have.
+    deletions : bool
+        Also exchange allowed groups for the null group, that is delete them.
 
     Returns
     -------
@@ -348,7 +378,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     if absent:
         message = (f"no shape of the population carries {', '.join(absent)}: no candidate can "
                    f"satisfy the constraints {required}; the generation is empty")
-    all_moves = [] if absent or len(population) < 2 else moves(population, required)
+    all_moves = [] if absent or len(population) < 2 else moves(population, required, deletions)
     drawn = draw(all_moves, budget, seed, generation)
     seen = {signature(m.shape): sid for sid, m in population.items()}
     candidates, shapes = [], {}
@@ -402,6 +432,9 @@ def replay(entry: dict, population: dict, generation: int):
     """
     builder = Builder(population[entry["target"]], entry["id"])
     for step in entry["steps"]:
+        if step["operation"] == "deletion":
+            builder.delete(step["outgoing"])
+            continue
         donor = population[step["donor"]]
         if step["operation"] == "exchange":
             builder.exchange(step["outgoing"], donor, step["incoming"], step["label"],

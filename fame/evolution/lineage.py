@@ -313,7 +313,8 @@ def lineage_picture(nodes: dict, shapes: dict, shown, png, title: str | None = N
         raise FameError("no shapes to show in the lineage picture")
     tile = render._check_pixels(tile, "tile")
     tree = ancestry(nodes, shown)
-    labels = render.labels_present([shapes[sid] for sid in tree if sid in shapes])
+    labels = render.legend_entries(render.labels_present([shapes[sid] for sid in tree
+                                                         if sid in shapes]))
     geo = _geometry(tree, layout(tree), tile, labels)
     thumbs = _thumbnails(tree, shapes, tile, geo["caption_h"])
     links = edges(tree)

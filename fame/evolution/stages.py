@@ -48,7 +48,7 @@ def start(ids, shape_paths, selection, out, log=print) -> dict:
 
 
 def crossover(selected_path, out, constraints, budget: int, seed: int, max_added: int,
-              max_units: int, shard_size: int, log=print) -> dict:
+              max_units: int, shard_size: int, log=print, deletions: bool = False) -> dict:
     """A generation's checkpoint: the crossover plan (``crossover.json``)."""
     from .crossover import plan, shards
     from .population import load_population
@@ -59,7 +59,7 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
     pool = {sid: len(m.groups) for sid, m in population.items()}
     log(f"generation {generation}: population {', '.join(population)}; part groups {pool}; "
         f"constraints {constraints or 'none'}")
-    data, _ = plan(population, generation, constraints, budget, seed, max_units, log)
+    data, _ = plan(population, generation, constraints, budget, seed, max_units, log, deletions)
     if data["message"]:
         log(data["message"])
         print(f"fame: generation {generation}: {data['message']}")
