@@ -9,7 +9,7 @@
 
 rule augment_evolution:
     input:
-        models=EVOLUTION_MODELS,
+        models=lambda wc: augment_checked(EVOLUTION_MODELS),
     output:
         directory("results/augment/{acat}/evolution"),
     wildcard_constraints:
@@ -32,7 +32,7 @@ rule augment_evolution:
 
 rule augment_sets:
     input:
-        library="results/library/{acat}",
+        library=lambda wc: augment_checked(f"results/library/{wc.acat}"),
         evolution="results/augment/{acat}/evolution",
     output:
         standard="results/augment/{acat}/standard.npz",

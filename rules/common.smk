@@ -165,16 +165,24 @@ AUGMENT_PARENTS = {
                        f"config [augment/populations/{c}]")
     for c, p in AUGMENT["populations"].items()
 }
-for _c in AUGMENT_CATEGORIES:
-    if _c not in config["library"]["kinds"]:
-        raise ValueError(f"config [augment/populations/{_c}]: the standard set is the library's "
-                         f"{_c} shapes, but library.kinds does not list {_c}")
-if AUGMENT["library_seed"] == config["library"]["seed"]:
-    raise ValueError(f"config [augment/library_seed]: {AUGMENT['library_seed']} is the library "
-                     "seed of the standard set and the models; the populations need another")
-if AUGMENT["test_seed"] in (config["library"]["seed"], AUGMENT["library_seed"]):
-    raise ValueError(f"config [augment/test_seed]: {AUGMENT['test_seed']} is also the seed of the "
-                     "standard set or of the populations; test shapes must be apart from both")
+
+
+def augment_checked(files):
+    """``files``, once the config can run the augmentation experiment (checked only when an
+    augment job is wanted, so that other runs need not care)."""
+    for c in AUGMENT_CATEGORIES:
+        if c not in config["library"]["kinds"]:
+            raise ValueError(f"config [augment/populations/{c}]: the standard set is the "
+                             f"library's {c} shapes, but library.kinds does not list {c}")
+    if AUGMENT["library_seed"] == config["library"]["seed"]:
+        raise ValueError(f"config [augment/library_seed]: {AUGMENT['library_seed']} is the "
+                         "library seed of the standard set and the models; the populations need "
+                         "another")
+    if AUGMENT["test_seed"] in (config["library"]["seed"], AUGMENT["library_seed"]):
+        raise ValueError(f"config [augment/test_seed]: {AUGMENT['test_seed']} is also the seed of "
+                         "the standard set or of the populations; test shapes must be apart from "
+                         "both")
+    return files
 
 
 def augment_evolution_settings(category):

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 
 from cli import run
-from fame.augment.classes import NO_CLASS, class_names, part_class, part_classes
+from fame.augment.classes import CLASSES, NO_CLASS, class_names, part_class, part_classes
 from fame.augment.clouds import cloud_set, read_set, write_set
-from fame.augment.experiment import subset, summarise
+from fame.augment.experiment import CLASS_COLOURS, subset, summarise
 from fame.augment.partial import partial_shape, removal_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
 from fame.errors import FameError
@@ -42,6 +42,7 @@ def test_chair_parts_get_their_classes_and_foreign_parts_go_by_label(chairs):
     assert part_class("table", Part(0, "seat", "sitting")) is None
     with pytest.raises(FameError, match="no segmentation classes for category 'bed'"):
         class_names("bed")
+    assert {c for names in CLASSES.values() for c in names} <= set(CLASS_COLOURS)
 
 
 def test_cloud_sets_round_trip_with_their_hdf5_copy(chairs, tmp_path):

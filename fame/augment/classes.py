@@ -15,7 +15,9 @@ the class of what it is for: ``sitting`` is a seat, ``leaning`` a back,
 ``support``, ``rolling`` and ``rocking`` a leg (tables). A part whose label
 gives no class (no label, or a label such as ``storage``) takes the class of
 its part name where the category lists the name (:data:`NAME_CLASSES`: a
-chair's ``arm``, ``back_frame`` or ``stretcher``). Every other part (a shelf
+chair's ``arm``, ``back_frame`` or ``stretcher``; a ``rail`` is a back's rail,
+as every rail of the library's chairs is, though a bench's seat rails bear the
+name too). Every other part (a shelf
 board on a chair, a mattress) has no class: its points get :data:`NO_CLASS`,
 which training ignores and accuracy does not count.
 """
@@ -42,8 +44,8 @@ LABEL_CLASSES = {
 
 #: Per category, the class of a part name, for parts whose label gives none.
 NAME_CLASSES = {
-    "chair": {"seat": "seat", "seat_slat": "seat", "cushion": "seat", "rail": "seat",
-              "back": "back", "back_slat": "back", "back_frame": "back",
+    "chair": {"seat": "seat", "seat_slat": "seat", "cushion": "seat",
+              "back": "back", "back_slat": "back", "back_frame": "back", "rail": "back",
               "arm": "arm", "arm_support": "arm",
               "leg": "leg", "star_leg": "leg", "column": "leg", "base": "leg", "sled": "leg",
               "rocker": "leg", "wheel": "leg", "stretcher": "leg", "ring": "leg",

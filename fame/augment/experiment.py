@@ -27,9 +27,11 @@ from ..errors import FameError
 FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0)
 #: Seed of the one shuffle of the evolved set from which the nested subsets are taken.
 SUBSET_SEED = 0
-#: Class colours of the figures (the Okabe-Ito palette), in class order.
-CLASS_COLOURS = ((0.337, 0.706, 0.914), (0.902, 0.624, 0.0), (0.435, 0.498, 0.580),
-                 (0.835, 0.369, 0.0))
+#: Colour of each segmentation class in the figures (the Okabe-Ito palette; a seat in the
+#: sitting label's colour, a back in leaning's, a leg in support's, a top in placement's).
+CLASS_COLOURS = {"back": (0.337, 0.706, 0.914), "seat": (0.902, 0.624, 0.0),
+                 "leg": (0.435, 0.498, 0.580), "arm": (0.835, 0.369, 0.0),
+                 "top": (0.0, 0.620, 0.451)}
 #: Colour of points without class.
 NO_CLASS_COLOUR = (0.8, 0.8, 0.8)
 
@@ -179,15 +181,15 @@ def plot_accuracy(summary: dict, png) -> None:
     plt.close(fig)
 
 
-def class_rgb(labels) -> np.ndarray:
-    """``(n, 3)`` colours of class indices (grey for no class)."""
-    table = np.array([*CLASS_COLOURS, NO_CLASS_COLOUR])
+def class_rgb(labels, classes) -> np.ndarray:
+    """``(n, 3)`` colours of class indices into ``classes`` (grey for no class)."""
+    table = np.array([*(CLASS_COLOURS[c] for c in classes), NO_CLASS_COLOUR])
     return table[np.asarray(labels)]  # index -1 takes the last row
 
 
 def class_legend(classes) -> list:
     """Legend entries ``(name, rgb)`` of the classes and of points without class."""
-    return [*zip(classes, CLASS_COLOURS), ("no class", NO_CLASS_COLOUR)]
+    return [*((c, CLASS_COLOURS[c]) for c in classes), ("no class", NO_CLASS_COLOUR)]
 
 
 def cloud_sheet(shapes, points, labels, classes, png, title: str, captions=None,
@@ -195,7 +197,7 @@ def cloud_sheet(shapes, points, labels, classes, png, title: str, captions=None,
     """A contact sheet of shapes with their points coloured by class over a ghost of each."""
     from ..render import render_sheet
 
-    overlays = [(p, class_rgb(lab)) for p, lab in zip(points, labels)]
+    overlays = [(p, class_rgb(lab, classes)) for p, lab in zip(points, labels)]
     render_sheet(shapes, png, columns=columns, tile=tile, title=title, captions=captions,
                  overlays=overlays, legend=class_legend(classes))
 
