@@ -3,13 +3,11 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    import torch
-
     from fame.atomic import write_json
     from fame.augment.experiment import train_run
-    from fame.augment.pointnet import Settings, save_model
+    from fame.augment.pointnet import Settings, save_model, set_threads
 
-    torch.set_num_threads(smk.threads)
+    set_threads(smk.threads)
     model, result = train_run(smk.input.standard, smk.input.evolved, smk.input.test,
                               int(smk.wildcards.pct) / 100, int(smk.wildcards.tseed),
                               Settings.from_dict(smk.params.settings), smk.params.device, log)

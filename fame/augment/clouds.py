@@ -90,7 +90,11 @@ def write_set(data: dict, path, h5: bool = True) -> list:
 
 def write_h5(data: dict, path) -> Path:
     """The HDF5 copy of a cloud set, in the ShapeNet part benchmark's layout."""
-    import h5py
+    try:
+        import h5py
+    except ImportError:
+        raise FameError("the HDF5 copy needs h5py, which is not installed: pip install -e "
+                        "'.[augment]' (or pass --no-h5)", path) from None
 
     from ..vocab import CATEGORIES
 

@@ -30,6 +30,28 @@ from .classes import NO_CLASS
 FORMAT = "fame-pointnet/1"
 
 
+def torch_module():
+    """PyTorch, or a clear error saying how to install it.
+
+    Raises
+    ------
+    FameError
+        If PyTorch is not installed.
+    """
+    try:
+        import torch
+    except ImportError:
+        raise FameError("PointNet needs PyTorch, which is not installed: "
+                        "pip install -e '.[augment]'") from None
+    return torch
+
+
+def set_threads(threads) -> None:
+    """Let PyTorch use ``threads`` CPU threads (``None``: its default)."""
+    if threads:
+        torch_module().set_num_threads(int(threads))
+
+
 @dataclass
 class Settings:
     """How a network is built and trained.
@@ -83,7 +105,7 @@ def normalise(points) -> np.ndarray:
 
 def network(classes: int, encoder, head):
     """The PointNet segmentation network (a ``torch.nn.Module``)."""
-    import torch
+    torch = torch_module()
     from torch import nn
 
     def block(cin, cout):
@@ -113,10 +135,9 @@ def network(classes: int, encoder, head):
 
 def device_of(name: str | None = None) -> str:
     """``name``, else ``cuda`` when a GPU is present, else ``cpu``."""
-    import torch
-
     if name:
         return name
+    torch = torch_module()
     return "cuda" if torch.cuda.is_available() else "cpu"
 
 
@@ -135,7 +156,7 @@ def train(points, labels, classes, category: str, settings: Settings, seed: int 
     """
     import time
 
-    import torch
+    torch = torch_module()
     import torch.nn.functional as F
 
     dev = device_of(device)
@@ -178,7 +199,7 @@ def train(points, labels, classes, category: str, settings: Settings, seed: int 
 
 def save_model(model: dict, path) -> None:
     """Write a model record with ``torch.save``, atomically."""
-    import torch
+    torch = torch_module()
 
     from ..atomic import atomic_path
 
@@ -196,7 +217,7 @@ def load_model(path) -> dict:
     """
     from pathlib import Path
 
-    import torch
+    torch = torch_module()
 
     try:
         model = torch.load(Path(path), map_location="cpu", weights_only=True)
@@ -211,7 +232,7 @@ def load_model(path) -> dict:
 
 def predict(model: dict, points, batch: int = 64, device: str | None = None) -> np.ndarray:
     """Per-point classes ``(B, N) int`` of shapes ``(B, N, 3)`` (normalised here)."""
-    import torch
+    torch = torch_module()
 
     dev = device_of(device)
     s = model["settings"]

@@ -18,7 +18,7 @@ def train_files(train_paths, out, settings, seed: int = 0, device=None, threads=
     by name.
     """
     from .clouds import read_set
-    from .pointnet import matched_labels, save_model, train
+    from .pointnet import matched_labels, save_model, set_threads, train
 
     sets = [read_set(p, need_labels=True) for p in train_paths]
     classes = sets[0]["label_names"]
@@ -28,10 +28,7 @@ def train_files(train_paths, out, settings, seed: int = 0, device=None, threads=
                         train_paths[0], "points")
     labels = np.concatenate([matched_labels(s["labels"], s["label_names"], classes, p)
                              for s, p in zip(sets, train_paths)])
-    if threads:
-        import torch
-
-        torch.set_num_threads(threads)
+    set_threads(threads)
     model = train(np.concatenate([s["points"] for s in sets]), labels, classes,
                   sets[0].get("category", ""), settings, seed, device, log)
     save_model(model, out)
