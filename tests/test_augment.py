@@ -11,7 +11,8 @@ from cli import run
 from fame.augment.classes import CLASSES, NO_CLASS, class_names, part_class, part_classes
 from fame.augment.clouds import cloud_set, read_set, write_set
 from fame.augment.experiment import CLASS_COLOURS, subset, summarise
-from fame.augment.partial import partial_shape, removal_units
+from fame.augment.partial import partial_shape
+from fame.functionality.search_space import shape_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
 from fame.errors import FameError
 from fame.library import generate
@@ -107,7 +108,7 @@ def test_an_unreadable_file_is_not_a_cloud_set(tmp_path):
 
 def test_partial_shapes_lose_whole_symmetry_groups(chairs):
     shape = chairs[0]
-    units = removal_units(shape)
+    units = shape_units(shape)
     assert sorted(p for u in units for p in u) == sorted(shape.part_ids)
     for seed in range(10):
         part = partial_shape(shape, seed)

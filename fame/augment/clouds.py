@@ -79,13 +79,18 @@ def write_set(data: dict, path, h5: bool = True) -> list:
     path = Path(path)
     if path.suffix != ".npz":
         raise FameError("a cloud set is written as .npz", path)
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez_compressed(fh, **data)
+    write_npz(path, data)
     written = [path]
     if h5:
         written.append(write_h5(data, path.with_suffix(".h5")))
     return written
+
+
+def write_npz(path, arrays: dict) -> None:
+    """Write ``arrays`` to a compressed ``.npz``, atomically."""
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
 
 
 def write_h5(data: dict, path) -> Path:

@@ -1,6 +1,7 @@
 """Partial test shapes: standard shapes with random parts removed (seed section 6.2).
 
-A shape's removable units are its symmetry groups (all the parts sharing a
+A shape's removable units (:func:`fame.functionality.search_space.shape_units`)
+are its symmetry groups (all the parts sharing a
 symmetry, such as four legs or two arms) and its parts without symmetry. A
 partial shape drops between 1 and :data:`MAX_REMOVED` units at random, never
 all of them, so a chair may lose its back, its arms or its legs.
@@ -14,28 +15,16 @@ import numpy as np
 MAX_REMOVED = 2
 
 
-def removal_units(shape) -> list:
-    """The shape's removable units: lists of part ids, in part order."""
-    units, by_symmetry = [], {}
-    for p in shape.parts:
-        if p.symmetry is None:
-            units.append([p.id])
-        elif p.symmetry in by_symmetry:
-            by_symmetry[p.symmetry].append(p.id)
-        else:
-            by_symmetry[p.symmetry] = [p.id]
-            units.append(by_symmetry[p.symmetry])
-    return units
-
-
 def partial_shape(shape, seed: int, max_removed: int = MAX_REMOVED):
     """``shape`` with 1 to ``max_removed`` random units removed (the same for the same seed).
 
     The partial shape's id is ``ID_partial``; ``meta.removed`` lists the
     removed part ids. A shape of one unit is returned whole.
     """
+    from ..functionality.search_space import shape_units
+
     rng = np.random.default_rng(seed)
-    units = removal_units(shape)
+    units = shape_units(shape)
     count = int(rng.integers(1, min(max_removed, len(units) - 1) + 1)) if len(units) > 1 else 0
     drop = {pid for i in rng.choice(len(units), size=count, replace=False) for pid in units[i]}
     kept = [pid for pid in shape.part_ids if pid not in drop]

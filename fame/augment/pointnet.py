@@ -248,19 +248,24 @@ def predict(model: dict, points, batch: int = 64, device: str | None = None) -> 
     return np.concatenate(out)
 
 
-def matched_labels(labels, names, classes, where=None) -> np.ndarray:
-    """A set's labels as indices into ``classes``, matched by name.
+def check_classes(names, classes, where=None) -> None:
+    """Refuse a set whose classes ``names`` are not all among the model's ``classes``.
 
     Raises
     ------
     FameError
-        If the set has classes the model does not know, naming both lists.
+        Naming both lists.
     """
     unknown = [n for n in names if n not in classes]
     if unknown:
         raise FameError(f"the set's classes ({', '.join(names)}) are not the model's "
                         f"({', '.join(classes)}): {', '.join(unknown)} unknown", where,
                         "label_names")
+
+
+def matched_labels(labels, names, classes, where=None) -> np.ndarray:
+    """A set's labels as indices into ``classes``, matched by name (see :func:`check_classes`)."""
+    check_classes(names, classes, where)
     lut = np.array([classes.index(n) for n in names] + [NO_CLASS])
     return lut[np.asarray(labels)]  # index -1 (no class) takes the table's last entry
 

@@ -48,24 +48,21 @@ def segment_file(model_path, input_path, output=None, device=None) -> dict:
         ``shapes``, ``points``, ``classes``, ``output``, ``seconds`` and, when
         the set has labels, ``accuracy``, ``shape_accuracy`` and ``iou`` (per class).
     """
-    from ..atomic import atomic_path
-    from .clouds import read_set
-    from .pointnet import load_model, matched_labels, metrics, predict
+    from .clouds import read_set, write_npz
+    from .pointnet import check_classes, load_model, matched_labels, metrics, predict
 
     model = load_model(model_path)
     data = read_set(input_path)
     classes = model["classes"]
-    labels = data.get("labels", np.zeros((0,), np.int16))
-    truth = matched_labels(labels, data["label_names"], classes, input_path)
-    truth = truth if "labels" in data else None
+    check_classes(data["label_names"], classes, input_path)
+    truth = (matched_labels(data["labels"], data["label_names"], classes, input_path)
+             if "labels" in data else None)
     start = time.perf_counter()
     predicted = predict(model, data["points"], device=device)
     seconds = time.perf_counter() - start
     output = Path(output) if output else Path(input_path).with_suffix(".segmented.npz")
-    with atomic_path(output) as tmp:
-        with open(tmp, "wb") as fh:
-            np.savez_compressed(fh, predictions=predicted.astype(np.int16),
-                                label_names=np.array(classes), shape_ids=np.array(data["shape_ids"]))
+    write_npz(output, {"predictions": predicted.astype(np.int16), "label_names": np.array(classes),
+                       "shape_ids": np.array(data["shape_ids"])})
     result = {"shapes": int(predicted.shape[0]), "points": int(predicted.shape[1]),
               "classes": classes, "output": str(output), "seconds": round(seconds, 3)}
     if truth is not None:

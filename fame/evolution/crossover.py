@@ -208,7 +208,7 @@ class Builder:
 
         shape = self.shape.subset(keep, shape_id=self.id)
         shape.parts = [inherited(p, self.shape.id, p.id) for p in shape.parts]
-        shape.lineage, shape.meta = {"placement": None}, {}
+        shape.lineage, shape.meta = None, {}
         self._record(shape, max(self.shape.part_ids) + 1, None, [], "deletion", outgoing, None,
                      None)
 
@@ -233,7 +233,7 @@ class Builder:
         step = {"operation": operation, "donor": None if donor is None else donor.shape.id,
                 "incoming": sorted(incoming),
                 "outgoing": sorted(outgoing) if outgoing is not None else None,
-                "label": label, "placement": shape.lineage["placement"]}
+                "label": label, "placement": (shape.lineage or {}).get("placement")}
         if note:
             step["note"] = note
         self.steps.append(step)

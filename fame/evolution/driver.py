@@ -18,13 +18,6 @@ from types import SimpleNamespace
 from . import stages
 
 
-def _parent_paths(gen0: Path, pid: str) -> dict:
-    base = gen0 / "offspring" / pid
-    return {"shape": f"{base}.json", "mesh": f"{base}.ply", "points": f"{base}.points.ply",
-            "contacts": f"{base}.contacts.json", "labels": f"{base}.labels.json",
-            "groups": f"{base}.groups.json"}
-
-
 def evolve(out_dir, parents: dict, settings: dict, model_files, params, workers: int = 1,
            log=print) -> list:
     """Evolve ``parents`` for ``settings["generations"]`` generations under ``out_dir``.
@@ -55,14 +48,15 @@ def evolve(out_dir, parents: dict, settings: dict, model_files, params, workers:
     from contextlib import nullcontext
 
     from ..parallel import job_pool
+    from .offspring import paths
 
     out_dir = Path(out_dir)
     gen0 = out_dir / "gen0"
     ids = sorted(parents)
     for pid in ids:
-        stages.parent(pid, parents[pid], model_files, params, _parent_paths(gen0, pid), log=log)
+        stages.parent(pid, parents[pid], model_files, params, paths(gen0, pid), log=log)
     selected = gen0 / "selected.json"
-    stages.start(ids, [_parent_paths(gen0, pid)["shape"] for pid in ids], None, selected, log)
+    stages.start(ids, [str(paths(gen0, pid)["shape"]) for pid in ids], None, selected, log)
     ranked_files = []
     with job_pool(workers) if workers > 1 else nullcontext() as pool:
         for gen in range(1, settings["generations"] + 1):
