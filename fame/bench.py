@@ -82,8 +82,14 @@ def bench_preprocess(repeats: int = 5) -> dict:
     return out
 
 
-def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = False) -> dict:
-    """Run the benchmark ``what`` (``count``, ``multifunctional``: of the ``offspring`` one)."""
+def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = False,
+        results: str = "results", generation: int | None = None) -> dict:
+    """Run the benchmark ``what`` (``count``, ``multifunctional``: of the ``offspring`` one;
+    ``results``, ``generation``: of the ``studio`` one)."""
+    if what == "studio":
+        from .studio.browser import bench_studio
+
+        return bench_studio(results, generation, repeats)
     if what == "offspring":
         return bench_offspring(count, multifunctional=multifunctional)
     if what == "evolved-searches":

@@ -237,7 +237,8 @@ def cmd_bench(args):
     from . import bench
 
     result = bench.run(args.what, repeats=args.repeats, count=args.count,
-                       multifunctional=args.multifunctional)
+                       multifunctional=args.multifunctional, results=args.results,
+                       generation=args.generation)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -250,10 +251,38 @@ def cmd_eval(args):
 
 
 def cmd_select(args):
-    from .evolution.selections import write_selection
+    from .evolution.selections import check_labels, write_constraints, write_selection
 
+    nxt = args.generation + 1
+    labels = None if args.constraints is None else check_labels(
+        args.constraints, f"--constraints of generation {nxt}")
     path = write_selection(args.generation, args.ids, args.selections, args.results)
-    print(f"wrote {path}: {len(args.ids)} parents of generation {args.generation + 1}")
+    print(f"wrote {path}: {len(args.ids)} parents of generation {nxt}")
+    if labels is not None:
+        path = write_constraints(nxt, labels, args.selections)
+        print(f"wrote {path}: generation {nxt} keeps {', '.join(labels) or 'no required label'}")
+
+
+def cmd_studio(args):
+    from .studio.server import create_app, serve
+
+    app = create_app(args.results, args.selections, args.workdir, args.snakefile,
+                     args.configfile, args.cores)
+    if args.screenshots:
+        from .studio.browser import screenshots
+
+        for path in screenshots(app, args.screenshots, args.generation, args.shape):
+            print(f"wrote {path}")
+        return
+    server = serve(app, args.host, args.port)
+    print(f"FAME studio on http://{args.host}:{server.server_port}/ over "
+          f"{app.config['folder'].root} (Ctrl-C stops it)", flush=True)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.server_close()
 
 
 def cmd_export_points(args):
@@ -410,7 +439,30 @@ def parser() -> argparse.ArgumentParser:
                                           "N = 0, initial parent ids)")
     s.add_argument("--selections", default="selections", help="the selections folder")
     s.add_argument("--results", default="results", help="the results folder, to check the ids")
+    s.add_argument("--constraints", nargs="*", default=None, metavar="LABEL",
+                   help="also write selections/genN+1.constraints.txt: the labels every "
+                        "offspring of generation N+1 keeps (none given: unconstrained)")
     s.set_defaults(func=cmd_select)
+
+    s = sub.add_parser("studio", help="steer the evolution from the browser: a local web page "
+                                      "over the results folder")
+    s.add_argument("--port", type=int, default=8765, help="port (0: any free one)")
+    s.add_argument("--host", default="127.0.0.1", help="address to bind (local only by default)")
+    s.add_argument("--workdir", default=".", help="the workflow's folder, where runs start")
+    s.add_argument("--results", default="results",
+                   help="the evolution's results folder (evolution.results), under --workdir")
+    s.add_argument("--selections", default="selections",
+                   help="the selections folder (evolution.selections), under --workdir")
+    s.add_argument("--snakefile", default=None, help="passed on to snakemake for runs")
+    s.add_argument("--configfile", default=None, help="passed on to snakemake for runs")
+    s.add_argument("--cores", type=int, default=2, help="--cores of each run")
+    s.add_argument("--screenshots", default=None, metavar="DIR",
+                   help="instead of serving: shoot each page in headless Chromium into DIR")
+    s.add_argument("--generation", type=int, default=None,
+                   help="--screenshots: the generation page (default: the last)")
+    s.add_argument("--shape", default=None,
+                   help="--screenshots: the shape page (default: its best ranked)")
+    s.set_defaults(func=cmd_studio)
 
     s = sub.add_parser("export-points", help="labelled point clouds of shapes (.npz and its "
                                              "HDF5 copy) for part segmentation")
@@ -457,7 +509,8 @@ def parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd",
-                                    "evolution", "evolved-searches", "training", "segment"],
+                                    "evolution", "evolved-searches", "training", "segment",
+                                    "studio"],
                    help="score and matching read the models of results/models, training the "
                         "library of results/ (run snakemake first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
@@ -467,6 +520,11 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--multifunctional", action="store_true",
                    help="offspring: only children whose combinatorial search finds every parent "
                         "category at >= 0.9")
+    s.add_argument("--results", default="results",
+                   help="studio: the evolution's results folder (its thumbs/ made)")
+    s.add_argument("--generation", type=int, default=None,
+                   help="studio: the generation page to load (default: the one with the most "
+                        "valid offspring)")
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")

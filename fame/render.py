@@ -609,6 +609,28 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
     _save_png(image, png)
 
 
+def thumbnails(shapes, pngs, size: int = 220) -> None:
+    """Draw each shape alone, parts coloured by label, into its own ``size x size`` PNG.
+
+    No caption and no legend (a page shows them beside the picture); one render
+    window draws them all.
+
+    Raises
+    ------
+    FameError
+        If ``pngs`` does not match ``shapes``, a shape has no mesh or rendering fails.
+    """
+    from PIL import Image
+
+    shapes, pngs = list(shapes), list(pngs)
+    if len(shapes) != len(pngs):
+        raise FameError(f"{len(shapes)} shapes but {len(pngs)} picture files")
+    size = _check_pixels(size, "size")
+    with TileRenderer(size, size) as tiles:
+        for shape, png in zip(shapes, pngs):
+            _save_png(Image.fromarray(tiles.render(shape)), png)
+
+
 def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
                  title: str | None = None, captions=None, overlays=None,
                  legend=None) -> None:

@@ -87,7 +87,7 @@ def gallery_targets():
 
 # ------------------------------------------------------------------ evolution
 from fame.evolution.population import resolve_parents, source_files
-from fame.evolution.selections import check_selections
+from fame.evolution.selections import check_selections, constraints_path, read_constraints
 from fame.evolution.settings import constraints_schedule
 
 EVOLUTION = config["evolution"]
@@ -127,9 +127,18 @@ def selection_file(gen):
     return str(path) if path.exists() else []
 
 
+def constraints_file(gen):
+    """The user's selections/genN.constraints.txt if it exists (a source file, never written
+    here)."""
+    path = constraints_path(EVOLUTION["selections"], gen)
+    return str(path) if path.exists() else []
+
+
 def constraints_for(gen):
-    """L_user of generation ``gen``."""
-    return CONSTRAINTS[gen - 1]
+    """L_user of generation ``gen``: its constraints file, else the config's schedule (whose
+    last list repeats beyond the configured generations)."""
+    path = constraints_file(gen)
+    return read_constraints(path) if path else CONSTRAINTS[min(gen, len(CONSTRAINTS)) - 1]
 
 
 def evolution_search():
@@ -149,7 +158,9 @@ def generation_shards(wc):
 def evolution_targets():
     """Every generation's artefacts and the evolved union."""
     gens = expand(f"{EVO}/gen{{gen}}/{{name}}", gen=GENERATION_NUMBERS,
-                  name=["candidates.json", "ranked.json", "selected.json", "gallery.png"])
+                  name=["candidates.json", "ranked.json", "selected.json", "gallery.png",
+                        "thumbs"])
+    gens.append(f"{EVO}/gen0/thumbs")
     union = expand(f"{EVO}/evolved/{{name}}",
                    name=["ranked.json", "stats.json", "gallery.png", "lineage.png"])
     return [*gens, *union]

@@ -5,7 +5,8 @@
 # selected in genN-1 (crossover.json); offspring jobs, a shard of candidates each, write one
 # set of artefacts per offspring (offspring/, rejected/, scores/, lfd/, records/); then
 # candidates.json, diverse.json, ranked.json, selected.json (the user's selections/genN.txt or
-# the best ranked) and gallery.png. results/evolved/ holds the union of all generations.
+# the best ranked), gallery.png and thumbs/ (one picture per valid offspring, for the studio).
+# results/evolved/ holds the union of all generations.
 
 
 rule evolution_parent:
@@ -56,6 +57,7 @@ rule evolution_start:
 checkpoint crossover:
     input:
         selected=lambda wc: f"{EVO}/gen{int(wc.gen) - 1}/selected.json",
+        constraints=lambda wc: constraints_file(int(wc.gen)),
     output:
         f"{EVO}/gen{{gen}}/crossover.json",
     params:
@@ -163,6 +165,27 @@ rule generation_gallery:
         "../envs/fame.yaml"
     script:
         "../scripts/generation_gallery.py"
+
+
+rule generation_thumbnails:
+    input:
+        shapes=lambda wc: (f"{EVO}/gen0/selected.json" if wc.gen == "0"
+                           else f"{EVO}/gen{wc.gen}/candidates.json"),
+    output:
+        directory(f"{EVO}/gen{{gen}}/thumbs"),
+    wildcard_constraints:
+        gen="[0-9]+",
+    params:
+        size=EVOLUTION["thumbnail"],
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    log:
+        f"logs/{EVO_LOGS}/gen{{gen}}/thumbs.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/generation_thumbnails.py"
 
 
 rule evolved:

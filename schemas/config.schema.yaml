@@ -290,12 +290,22 @@ properties:
       selections:
         type: string
         default: selections
-        description: Folder of the user's picks, selections/genN.txt (ids, one per line); never written by the workflow.
+        description: >-
+          Folder of the user's picks, selections/genN.txt (ids, one per line), and of per-generation
+          label constraints, selections/genN.constraints.txt (labels, one per line; they override
+          `constraints` for generation N, and a file without labels means none); `fame select` and
+          the studio write them, the workflow never does.
       shown:
         type: integer
         minimum: 1
         default: 24
         description: Offspring drawn in each generation's gallery and in the evolved gallery.
+      thumbnail:
+        type: integer
+        minimum: 96
+        maximum: 1024
+        default: 220
+        description: Size in pixels of the per-offspring pictures in RESULTS/genN/thumbs/ (the studio's thumbnails).
   augment:
     type: object
     description: >-

@@ -7,7 +7,8 @@ from fame.errors import FameError
 from fame.evolution import crossover as X
 from fame.evolution.evolved import breaks_symmetry
 from fame.evolution.generation import reason_kind, varied_best
-from fame.evolution.selections import read_selection
+from fame.evolution.selections import (check_selections, read_constraints, read_selection,
+                                       write_constraints)
 from fame.evolution.pool import Group, labels_of, signature
 from fame.evolution.settings import constraints_schedule
 from fame.library import generate
@@ -207,6 +208,23 @@ def test_selection_files_are_checked(tmp_path):
     f.write_text("\n# nothing\n")
     with pytest.raises(FameError, match="names no shape"):
         read_selection(f, 1)
+
+
+def test_constraints_files_are_checked_and_written_whole(tmp_path):
+    f = write_constraints(3, ["support", "sitting", "support"], tmp_path)
+    assert f == tmp_path / "gen3.constraints.txt"
+    assert read_constraints(f) == ["sitting", "support"]
+    assert read_constraints(write_constraints(2, [], tmp_path)) == []  # unconstrained
+    with pytest.raises(FameError, match="generations 1 and later"):
+        write_constraints(0, ["sitting"], tmp_path)
+    with pytest.raises(FameError, match="unknown label 'flying'"):
+        write_constraints(3, ["sitting", "flying"], tmp_path)
+    assert read_constraints(f) == ["sitting", "support"]  # a refused write leaves it as it was
+    f.write_text("sitting\nflying  # no such label\n")
+    with pytest.raises(FameError, match=r"gen3.constraints.txt.*line 2.*unknown label 'flying'"):
+        read_constraints(f)
+    with pytest.raises(FameError, match="unknown label 'flying'"):
+        check_selections(tmp_path, 1, [])  # the workflow's check, before any work
 
 
 def test_reason_kinds():

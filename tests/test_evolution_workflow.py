@@ -221,10 +221,15 @@ def test_bad_config_is_refused_before_any_work(tmp_path, change, message):
     assert not (tmp_path / "results").exists()
 
 
-def test_a_selection_of_another_generation_is_refused(tmp_path):
+@pytest.mark.parametrize("name, text, message", [
+    ("gen1.txt", "gen2_o0001\n", "not a shape of generation 1"),
+    ("gen2.constraints.txt", "sitting\nflying\n", "unknown label 'flying'"),
+])
+def test_a_bad_selection_or_constraints_file_is_refused(tmp_path, name, text, message):
     write_config(tmp_path, generations=2)
     (tmp_path / "selections").mkdir()
-    (tmp_path / "selections" / "gen1.txt").write_text("gen2_o0001\n")
+    (tmp_path / "selections" / name).write_text(text)
     run = snakemake(tmp_path, "-n")
     assert run.returncode != 0
-    assert "not a shape of generation 1" in run.stderr + run.stdout
+    assert message in run.stderr + run.stdout
+

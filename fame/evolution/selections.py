@@ -55,7 +55,8 @@ def read_selection(path, generation: int, known=None) -> list:
 
 def check_selections(folder, generations: int, initial_ids, results="results",
                      only=None) -> None:
-    """Refuse, before any work, a selection file that names ids it cannot name.
+    """Refuse, before any work, a selection file that names ids it cannot name, and a
+    constraints file with an unknown label.
 
     ``selections/gen0.txt`` may name only initial parents; ``genN.txt`` only ids
     ``genN_oNNNN``, and, once generation N has been made, only its valid offspring.
@@ -71,6 +72,11 @@ def check_selections(folder, generations: int, initial_ids, results="results",
     folder = Path(folder)
     if not folder.is_dir():
         return
+    if only is None:  # also the files of generations beyond the configured ones
+        numbers = [int(p.name[3:-4]) for p in folder.glob("gen*.txt") if p.name[3:-4].isdigit()]
+        generations = max([generations, *numbers])
+        for path in folder.glob("gen*.constraints.txt"):
+            read_constraints(path)
     for gen in range(0, generations + 1) if only is None else [only]:
         path = folder / f"gen{gen}.txt"
         if not path.exists():
@@ -118,3 +124,72 @@ def _initial_ids(results) -> list:
     if not ids:
         raise FameError("generation 0 has not been made: run the workflow first", folder)
     return sorted(ids)
+
+
+def constraints_path(folder, generation: int) -> Path:
+    """Where a user's label constraints of generation N live: ``selections/genN.constraints.txt``."""
+    return Path(folder) / f"gen{generation}.constraints.txt"
+
+
+def read_constraints(path) -> list:
+    """``L_user`` of one generation from its constraints file (labels one per line, ``#``
+    comments; a file without labels means no constraint).
+
+    Raises
+    ------
+    FameError
+        For an unreadable file or an unknown label, naming the file and line.
+    """
+    from ..vocab import LABELS
+
+    path = Path(path)
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FameError(f"cannot read the constraints: {exc}", path) from None
+    labels = []
+    for k, line in enumerate(lines):
+        label = line.split("#")[0].strip()
+        if not label:
+            continue
+        if label not in LABELS:
+            raise FameError(f"unknown label {label!r}; expected one of {', '.join(LABELS)}",
+                            path, f"line {k + 1}")
+        labels.append(label)
+    return sorted(set(labels))
+
+
+def check_labels(labels, where="constraints") -> list:
+    """The sorted distinct labels of ``labels``, or a FameError naming the first unknown one."""
+    from ..vocab import LABELS
+
+    if not isinstance(labels, (list, tuple)) or not all(isinstance(x, str) for x in labels):
+        raise FameError("constraints must be a list of label names", where)
+    unknown = [x for x in labels if x not in LABELS]
+    if unknown:
+        raise FameError(f"unknown label {unknown[0]!r}; expected some of {', '.join(LABELS)}",
+                        where)
+    return sorted(set(labels))
+
+
+def write_constraints(generation: int, labels, folder="selections") -> Path:
+    """Write ``selections/genN.constraints.txt``: the labels generation N's offspring must keep.
+
+    It overrides ``evolution.constraints`` for that generation; an empty list means none.
+
+    Raises
+    ------
+    FameError
+        For a generation below 1 or an unknown label; nothing is written then.
+    """
+    from ..atomic import atomic_path
+
+    if generation < 1:
+        raise FameError(f"constraints apply to generations 1 and later, got {generation}")
+    labels = check_labels(labels, f"gen{generation}.constraints.txt")
+    path = constraints_path(folder, generation)
+    text = (f"# labels every offspring of generation {generation} keeps (none: unconstrained)\n"
+            + "".join(f"{x}\n" for x in labels))
+    with atomic_path(path) as out:
+        out.write_text(text)
+    return path

@@ -158,3 +158,26 @@ def generation_gallery(ranked_path, candidates_path, png, shown: int, log=print)
     drawn = render_gallery(shapes, ranked, png, title=title, limit=shown)
     log(f"generation {n}: drew {len(drawn)} offspring")
     return drawn
+
+
+def thumbnails(index_path, out_dir, size: int, log=print) -> list:
+    """One ``size x size`` picture per valid offspring of a generation: ``thumbs/ID.png``.
+
+    ``index_path`` is the generation's ``candidates.json`` (its valid offspring are drawn) or,
+    for generation 0, its ``selected.json`` (every initial parent is drawn).
+    """
+    from ..render import thumbnails as draw
+    from ..shape import load_shape
+    from .offspring import paths
+    from .selections import valid_ids
+
+    gen_dir = Path(index_path).parent
+    if Path(index_path).name == "selected.json":
+        ids = sorted(p.stem for p in (gen_dir / "offspring").glob("*.json") if "." not in p.stem)
+    else:
+        ids = valid_ids(read_json(index_path))
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    shapes = [load_shape(paths(gen_dir, sid)["shape"]) for sid in ids]
+    draw(shapes, [Path(out_dir) / f"{sid}.png" for sid in ids], size)
+    log(f"{gen_dir.name}: {len(ids)} thumbnails of {size} pixels")
+    return ids

@@ -1,0 +1,126 @@
+"""Run a generation through Snakemake from the studio, one run at a time, with its progress."""
+
+from __future__ import annotations
+
+import collections
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+from .folder import StudioError
+
+#: Snakemake's progress line, "12 of 40 steps (30%) done".
+PROGRESS = re.compile(r"(\d+) of (\d+) steps? \(\d+%\) done")
+#: Lines of the log kept for the page.
+TAIL = 40
+
+
+def generation_targets(results: str, generation: int) -> list:
+    """The files a studio run asks Snakemake for: one generation's pages and pictures."""
+    return [f"{results}/gen{generation}/{name}"
+            for name in ("ranked.json", "selected.json", "gallery.png", "thumbs")]
+
+
+class Runner:
+    """Runs ``snakemake`` for one generation at a time and follows its progress.
+
+    Parameters
+    ----------
+    workdir : path
+        The workflow's folder (where ``snakemake`` runs; its ``Snakefile`` unless
+        ``snakefile`` is given).
+    results : str
+        The results folder as the workflow names it (``evolution.results``).
+    log_dir : path
+        Where each run's whole log goes (``RESULTS/studio/``).
+    snakefile, configfile : path, optional
+        Passed on to Snakemake.
+    cores : int
+        ``--cores`` of the run.
+    """
+
+    def __init__(self, workdir, results: str, log_dir, snakefile=None, configfile=None,
+                 cores: int = 2):
+        self.workdir = Path(workdir)
+        self.results = results
+        self.log_dir = Path(log_dir)
+        self.snakefile, self.configfile, self.cores = snakefile, configfile, cores
+        self._lock = threading.Lock()
+        self._process = None
+        self._state = {"state": "idle", "generation": None, "done": 0, "total": 0,
+                       "returncode": None, "started": None, "seconds": None, "log": None}
+        self._tail = collections.deque(maxlen=TAIL)
+
+    def command(self, generation: int) -> list:
+        """The Snakemake command line of a run of ``generation``."""
+        cmd = [sys.executable, "-m", "snakemake", *generation_targets(self.results, generation),
+               "--cores", str(self.cores), "--directory", str(self.workdir)]
+        if self.snakefile:
+            cmd += ["--snakefile", str(self.snakefile)]
+        if self.configfile:  # last: it takes every value that follows
+            cmd += ["--configfile", str(self.configfile)]
+        return cmd
+
+    def start(self, generation: int) -> dict:
+        """Start a run of ``generation``.
+
+        Raises
+        ------
+        StudioError
+            409 while another run is going.
+        """
+        with self._lock:
+            if self._process is not None and self._process.poll() is None:
+                raise StudioError(f"generation {self._state['generation']} is still running; "
+                                  "wait for it to end", 409)
+            self.log_dir.mkdir(parents=True, exist_ok=True)
+            log_path = self.log_dir / f"gen{generation}.log"
+            env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+            log = open(log_path, "w", encoding="utf-8")
+            self._process = subprocess.Popen(
+                self.command(generation), cwd=self.workdir, stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT, text=True, errors="replace", env=env)
+            self._tail.clear()
+            self._state = {"state": "running", "generation": generation, "done": 0, "total": 0,
+                           "returncode": None, "started": time.time(), "seconds": None,
+                           "log": str(log_path)}
+            threading.Thread(target=self._follow, args=(self._process, log), daemon=True).start()
+        return self.status()
+
+    def _follow(self, process, log) -> None:
+        with log:
+            for line in process.stdout:
+                log.write(line)
+                log.flush()
+                with self._lock:
+                    self._tail.append(line.rstrip("\n"))
+                    match = PROGRESS.search(line)
+                    if match:
+                        self._state["done"], self._state["total"] = map(int, match.groups())
+            code = process.wait()
+        with self._lock:
+            self._state.update(state="finished" if code == 0 else "failed", returncode=code,
+                               seconds=round(time.time() - self._state["started"], 1))
+            if code == 0 and self._state["total"] == 0:  # nothing was left to do
+                self._state["done"] = self._state["total"] = 1
+
+    def status(self) -> dict:
+        """The run's state (``idle``, ``running``, ``finished`` or ``failed``), jobs done and
+        total, and the last lines of its log."""
+        with self._lock:
+            state = dict(self._state)
+            state["tail"] = list(self._tail)
+        return state
+
+    def wait(self, timeout: float | None = None) -> dict:
+        """Block until the current run ends (for scripts and tests); its final status."""
+        end = None if timeout is None else time.time() + timeout
+        while self.status()["state"] == "running":
+            if end is not None and time.time() > end:
+                raise TimeoutError("the run did not end in time")
+            time.sleep(0.2)
+        return self.status()

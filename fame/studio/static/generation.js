@@ -1,0 +1,105 @@
+// The generation page: ranked offspring as thumbnails, picks, constraints and runs.
+import { getJSON, postJSON, css, el, legend, nav, fmt, showError } from "/static/common.js";
+
+const n = Number(location.pathname.split("/").pop());
+let view = null;
+
+function card(e, picked) {
+  const box = el("input", { type: "checkbox", class: "pick-box", "data-id": e.id, checked: picked });
+  const node = el("div", { class: "card" + (picked ? " picked" : ""), "data-id": e.id },
+    el("label", { class: "pick", title: "a parent of the next generation" }, box, " pick"),
+    el("a", { href: `/shape/${e.id}` },
+      e.thumbnail ? el("img", { src: e.thumbnail, alt: e.id, loading: "eager" })
+                  : el("div", { class: "noimg" }, "no thumbnail")),
+    el("div", {}, el("a", { class: "id", href: `/shape/${e.id}` }, e.id),
+       e.rank ? ` #${e.rank}` : e.status === "not_diverse" ? " (not diverse)" : ""),
+    e.s_p !== null ? el("div", {}, `s_p ${fmt(e.s_p)} · s_m ${e.s_m}`) : null,
+    el("div", { class: "note" }, (e.categories || []).join(", ")),
+    el("div", { class: "chips" }, e.labels.map((x) => {
+      const lab = view.labels.find((l) => l.name === x);
+      return el("span", { class: "chip", style: `background:${css(lab.rgb)}` }, x);
+    })),
+    e.validity ? el("div", { class: "note" },
+      `${e.validity.connected ? "connected" : "disconnected"}, ${e.validity.stable ? "stable" : "unstable"}`) : null,
+    e.parents.length ? el("div", { class: "note" }, "from ",
+      e.parents.flatMap((p, i) => [i ? " × " : "", el("a", { href: `/shape/${p}` }, p)]),
+      e.operation ? ` (${e.operation})` : "") : null);
+  box.addEventListener("change", () => node.classList.toggle("picked", box.checked));
+  return node;
+}
+
+function render() {
+  const picks = new Set(view.selection_file || view.offspring.filter((e) => e.selected).map((e) => e.id));
+  const counts = Object.entries(view.counts).map(([k, v]) => `${v} ${k.replace("_", " ")}`).join(", ");
+  document.getElementById("summary").textContent =
+    `generation ${n}: ${counts}` + (view.constraints.length ? `; constraints ${view.constraints.join(", ")}` : "");
+  document.title = `FAME studio: generation ${n}`;
+  document.getElementById("stale").hidden = !view.stale;
+  document.getElementById("controls-title").textContent = `Breed generation ${n + 1}`;
+  document.getElementById("pick-note").textContent = view.selection_file
+    ? `Ticked: your picks in selections/gen${n}.txt.`
+    : `Ticked: the ${picks.size} parents the workflow took (${view.selected_by}); save to make them your picks.`;
+  const next = view.next_constraints ?? (view.constraints || []);
+  document.getElementById("constraints").replaceChildren(
+    el("span", { class: "note" }, `Labels every offspring of generation ${n + 1} keeps: `),
+    ...view.labels.map((l) => el("label", {},
+      el("input", { type: "checkbox", class: "label-box", value: l.name, checked: next.includes(l.name) }),
+      el("span", { class: "swatch", style: `background:${css(l.rgb)}` }), l.name)));
+  document.getElementById("run").textContent = `Run generation ${n + 1}`;
+  document.getElementById("legend").replaceChildren(legend(view.legend));
+  document.getElementById("grid").replaceChildren(...view.offspring.map((e) => card(e, picks.has(e.id))));
+}
+
+async function save() {
+  const ids = [...document.querySelectorAll(".pick-box:checked")].map((b) => b.dataset.id);
+  const constraints = [...document.querySelectorAll(".label-box:checked")].map((b) => b.value);
+  const out = await postJSON(`/api/generation/${n}/selection`, { ids, constraints });
+  document.getElementById("saved").textContent = `wrote ${out.written.join(" and ")}`;
+  return out;
+}
+
+function showRun(s) {
+  const bar = document.getElementById("progress");
+  bar.max = Math.max(s.total, 1);
+  bar.value = s.done;
+  const what = s.generation ? `generation ${s.generation}: ` : "";
+  document.getElementById("run-state").textContent = s.state === "idle" ? "no run yet"
+    : `${what}${s.state}, ${s.done} of ${s.total} jobs` + (s.seconds !== null ? ` in ${s.seconds} s` : "");
+  const log = document.getElementById("log");
+  log.hidden = !s.tail || !s.tail.length;
+  log.textContent = (s.tail || []).join("\n");
+  log.scrollTop = log.scrollHeight;
+  document.getElementById("run").disabled = s.state === "running";
+  if (s.state === "finished" && s.generation === n + 1) {
+    document.getElementById("run-state").append(" · ", el("a", { href: `/generation/${n + 1}`, id: "next-link" },
+      `see generation ${n + 1}`));
+  }
+}
+
+async function follow() {
+  const s = await getJSON("/api/run");
+  showRun(s);
+  if (s.state === "running") setTimeout(follow, 500);
+}
+
+async function run() {
+  await save();
+  showRun(await postJSON("/api/run", { generation: n + 1 }));
+  setTimeout(follow, 500);
+}
+
+async function main() {
+  try {
+    await nav(n);
+    view = await getJSON(`/api/generation/${n}`);
+    render();
+    await Promise.all([...document.images].map((img) => img.complete ? null
+      : new Promise((ok) => { img.onload = ok; img.onerror = ok; })));
+    window.studioReady = performance.now();
+    await follow();
+  } catch (err) { showError(err); }
+}
+
+document.getElementById("save").addEventListener("click", () => save().catch(showError));
+document.getElementById("run").addEventListener("click", () => run().catch(showError));
+main();

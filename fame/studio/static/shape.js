@@ -1,0 +1,117 @@
+// The shape page: an interactive 3D view, category scores with their partial shapes, lineage.
+import * as THREE from "three";
+import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { getJSON, css, el, legend, nav, fmt, showError } from "/static/common.js";
+
+const sid = decodeURIComponent(location.pathname.split("/").pop());
+const canvas = document.getElementById("view");
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(window.devicePixelRatio);
+renderer.setClearColor(0xffffff);
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
+const controls = new OrbitControls(camera, canvas);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x888888, 2.2));
+const key = new THREE.DirectionalLight(0xffffff, 1.6);
+key.position.set(-1.5, 3, 2);
+scene.add(key);
+const parts = new Map();  // part id -> mesh
+let active = null;
+
+function draw() {
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  if (canvas.width !== Math.round(w * devicePixelRatio) || canvas.height !== Math.round(h * devicePixelRatio)) {
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  renderer.render(scene, camera);
+}
+controls.addEventListener("change", draw);
+window.addEventListener("resize", draw);
+
+function frame(object) {
+  const box = new THREE.Box3().setFromObject(object);
+  const size = box.getSize(new THREE.Vector3()).length();
+  const centre = box.getCenter(new THREE.Vector3());
+  controls.target.copy(centre);
+  // the galleries' view: from the front-left, a little above
+  camera.position.copy(centre).add(new THREE.Vector3(-0.55, 0.45, 1).normalize().multiplyScalar(size * 1.7));
+  camera.near = size / 100; camera.far = size * 10;
+  camera.updateProjectionMatrix();
+  controls.update();
+}
+
+function highlight(entry, row) {
+  active = active === entry ? null : entry;
+  document.querySelectorAll("#scores tr").forEach((r) => r.classList.remove("active"));
+  if (active) row.classList.add("active");
+  const keep = active ? new Set(active.parts) : null;
+  for (const [id, mesh] of parts) {
+    const on = !keep || keep.has(id);
+    mesh.material.transparent = !on;
+    mesh.material.opacity = on ? 1 : 0.12;
+    mesh.material.depthWrite = on;
+  }
+  document.getElementById("scores-note").textContent = active
+    ? `Showing the partial shape behind ${active.category}'s score (${active.parts.length} parts); the rest is faded.`
+    : "Bold: at least θ. Click a category to show the partial shape behind its score.";
+  draw();
+}
+
+function lineage(info) {
+  const lin = info.lineage;
+  if (!lin) return el("p", { class: "note" }, "An initial parent (generation 0).");
+  const parents = lin.parents.flatMap((p, i) => [i ? " × " : "", el("a", { href: `/shape/${p}` }, p)]);
+  const steps = (lin.steps || []).map((s) => el("li", {},
+    `${s.operation}: `, s.outgoing ? `parts [${s.outgoing.join(", ")}] out, ` : "",
+    `parts [${(s.incoming || []).join(", ")}] of `, el("a", { href: `/shape/${s.donor}` }, s.donor), " in",
+    s.label ? ` (label ${s.label})` : ""));
+  const from = Object.entries(lin.parent_parts || {}).map(([p, ids]) =>
+    el("li", {}, el("a", { href: `/shape/${p}` }, p), `: parts [${ids.join(", ")}]`));
+  return el("div", {}, el("p", {}, `Generation ${lin.generation}, ${lin.operation} of `, ...parents),
+    el("p", { class: "note" }, "Exchanged groups (part ids of the parents):"), el("ul", {}, steps),
+    el("p", { class: "note" }, "Parts taken from each parent:"), el("ul", {}, from));
+}
+
+async function main() {
+  try {
+    await nav(null);
+    const info = await getJSON(`/api/shape/${encodeURIComponent(sid)}`);
+    document.title = `FAME studio: ${sid}`;
+    document.getElementById("summary").textContent = `${sid}: ${info.categories.join(", ")}` +
+      (info.s_p !== null ? `; s_p ${fmt(info.s_p)}, s_m ${info.s_m} (θ ${info.theta})` : "");
+    document.getElementById("legend").replaceChildren(legend(info.legend));
+    document.getElementById("download").href = info.model;
+    const body = document.querySelector("#scores tbody");
+    if (!info.scores.length) document.getElementById("scores-note").textContent = "No scores (an initial parent).";
+    else document.getElementById("scores-note").textContent = "Bold: at least θ. Click a category to show the partial shape behind its score.";
+    for (const s of info.scores) {
+      const met = info.theta !== null && s.score >= info.theta;
+      const row = el("tr", { class: met ? "met" : null, title: met ? `at least θ = ${info.theta}` : null },
+        el("td", {}, s.category), el("td", {}, fmt(s.score)),
+        el("td", {}, el("button", { class: "show", "data-category": s.category }, "show")));
+      row.querySelector("button").addEventListener("click", () => highlight(s, row));
+      body.append(row);
+    }
+    document.getElementById("lineage").replaceChildren(lineage(info));
+    document.querySelector("#parts tbody").replaceChildren(...info.parts.map((p) => el("tr", {},
+      el("td", {}, p.id), el("td", {}, p.name),
+      el("td", {}, el("span", { class: "swatch", style: `background:${css(p.rgb)}` }), p.label || "unlabeled"))));
+    const gltf = await new GLTFLoader().loadAsync(info.model);
+    gltf.scene.traverse((o) => {
+      if (o.isMesh) {
+        o.material = o.material.clone();
+        o.material.side = THREE.DoubleSide;
+        o.material.flatShading = true;
+        parts.set(Number(o.name.replace("part_", "")), o);
+      }
+    });
+    scene.add(gltf.scene);
+    frame(gltf.scene);
+    draw();
+    window.studioReady = performance.now();
+  } catch (err) { showError(err); }
+}
+main();

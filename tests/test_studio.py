@@ -1,0 +1,267 @@
+"""The studio over a small evolved results folder made by the real workflow: its JSON API, the
+files it writes and refuses to write, a generation run through Snakemake, and the pages in a
+real headless Chromium (skipped, with the reason, where Chromium is not installed)."""
+
+import io
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fame.evolution.selections import read_constraints, read_selection
+from fame.studio import browser
+from fame.studio.server import create_app
+from test_evolution_workflow import REPO, mtimes, read, snakemake, write_config
+
+
+@pytest.fixture(scope="module")
+def evolved(tmp_path_factory):
+    """A workdir whose generation 1 (16 crossovers of 4 parents) and thumbnails are made."""
+    workdir = tmp_path_factory.mktemp("studio")
+    write_config(workdir)
+    run = snakemake(workdir, "results/gen1/selected.json", "results/gen1/thumbs",
+                    "results/gen0/thumbs")
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir
+
+
+@pytest.fixture()
+def project(evolved, tmp_path):
+    target = tmp_path / "work"
+    shutil.copytree(evolved, target, symlinks=True)
+    return target
+
+
+def app_of(workdir):
+    app = create_app("results", "selections", workdir, REPO / "Snakefile",
+                     workdir / "config.yaml", cores=2)
+    return app.test_client()
+
+
+def valid_ids(workdir, gen=1):
+    cands = read(Path(workdir) / "results" / f"gen{gen}" / "candidates.json")
+    return [c["id"] for c in cands["shapes"] if c["status"] in ("ranked", "not_diverse")]
+
+
+def test_generation_lists_every_valid_offspring_ranked_first_with_thumbnails(evolved):
+    client = app_of(evolved)
+    view = client.get("/api/generation/1").get_json()
+    res = evolved / "results" / "gen1"
+    ranked = [e["id"] for e in read(res / "ranked.json")["shapes"]]
+    ids = [e["id"] for e in view["offspring"]]
+    assert sorted(ids) == sorted(valid_ids(evolved)) and len(ids) >= 3
+    assert ids[:len(ranked)] == ranked
+    assert [e["rank"] for e in view["offspring"][:len(ranked)]] == list(range(1, len(ranked) + 1))
+    chosen = set(read(res / "selected.json")["ids"])
+    assert {e["id"] for e in view["offspring"] if e["selected"]} == chosen
+    for e in view["offspring"]:
+        assert set(e["parents"]) <= set(read(evolved / "results/gen0/selected.json")["ids"])
+        png = client.get(e["thumbnail"])
+        assert png.status_code == 200 and png.data[:8] == b"\x89PNG\r\n\x1a\n"
+    parents = client.get("/api/generation/0").get_json()["offspring"]
+    assert sorted(e["id"] for e in parents) == ["cart_0000", "chair_0000", "desk_0007",
+                                                "shelf_0004"]
+    assert client.get("/generation/1").status_code == 200
+    assert client.get("/").headers["Location"].endswith("/generation/1")
+
+
+def test_shape_view_scores_partial_shapes_and_glb(evolved):
+    import trimesh
+
+    from fame.shape import load_shape
+
+    client = app_of(evolved)
+    sid = read(evolved / "results/gen1/ranked.json")["shapes"][0]["id"]
+    info = client.get(f"/api/shape/{sid}").get_json()
+    shape = load_shape(evolved / "results/gen1/offspring" / f"{sid}.json")
+    assert [p["id"] for p in info["parts"]] == shape.part_ids
+    scores = read(evolved / "results/gen1/scores" / f"{sid}.json")
+    assert info["s_p"] == scores["s_p"] and len(info["scores"]) == len(scores["categories"])
+    assert [s["score"] for s in info["scores"]] == sorted(
+        (s["score"] for s in info["scores"]), reverse=True)
+    for s in info["scores"]:
+        assert set(s["parts"]) <= set(shape.part_ids)
+        assert s["parts"] == scores["categories"][s["category"]]["best_parts"]
+    assert set(info["lineage"]["parents"]) == set(shape.lineage["parents"])
+
+    glb = client.get(info["model"])
+    assert glb.status_code == 200 and glb.mimetype == "model/gltf-binary"
+    scene = trimesh.load(io.BytesIO(glb.data), file_type="glb")
+    assert sorted(scene.graph.nodes_geometry) == sorted(f"part_{i}" for i in shape.part_ids)
+    low, high = scene.bounds
+    extent = np.ptp(shape.vertices[np.unique(shape.faces)], axis=0)
+    # +Z up becomes glTF's +Y up; the model stands on y = 0
+    assert np.allclose(high - low, extent[[0, 2, 1]], atol=1e-5) and abs(low[1]) < 1e-6
+
+
+def test_lineage_joins_each_offspring_to_its_parents(evolved):
+    tree = app_of(evolved).get("/api/lineage").get_json()
+    ids = {n["id"]: n for n in tree["nodes"]}
+    assert len(ids) == 4 + len(valid_ids(evolved))
+    for e in tree["edges"]:
+        assert ids[e["from"]]["generation"] == 0 and ids[e["to"]]["generation"] == 1
+    assert {e["to"] for e in tree["edges"]} == set(valid_ids(evolved))
+
+
+def test_selection_writes_the_picks_and_the_next_constraints(project):
+    client = app_of(project)
+    pick = valid_ids(project)[:2]
+    out = client.post("/api/generation/1/selection",
+                      json={"ids": pick, "constraints": ["support", "placement"]})
+    assert out.status_code == 200, out.get_json()
+    assert read_selection(project / "selections/gen1.txt", 1) == pick
+    assert read_constraints(project / "selections/gen2.constraints.txt") == ["placement",
+                                                                            "support"]
+    view = client.get("/api/generation/1").get_json()
+    assert view["selection_file"] == pick and view["next_constraints"] == ["placement", "support"]
+    # an empty constraint list is written too: generation 2 is then unconstrained
+    client.post("/api/generation/1/selection", json={"ids": pick, "constraints": []})
+    assert read_constraints(project / "selections/gen2.constraints.txt") == []
+
+
+BAD_REQUESTS = [
+    ("get", "/api/shape/gen1_o9999", None, 404),
+    ("get", "/api/shape/..%2F..%2Fconfig", None, 404),
+    ("get", "/api/shape/.hidden", None, 400),
+    ("get", "/api/model/gen9_o0001.glb", None, 404),
+    ("get", "/thumb/1/..%2F..%2Fconfig.png", None, 404),
+    ("get", "/thumb/0/gen1_o0000.png", None, 404),
+    ("get", "/api/generation/7", None, 404),
+    ("get", "/generation/7", None, 404),
+    ("get", "/static/../config.yaml", None, 404),
+    ("post", "/api/generation/1/selection", {"ids": ["gen1_o9999"]}, 404),
+    ("post", "/api/generation/1/selection", {"ids": ["chair_0000"]}, 400),
+    ("post", "/api/generation/1/selection", {"ids": []}, 400),
+    ("post", "/api/generation/1/selection", {"ids": "gen1_o0001"}, 400),
+    ("post", "/api/generation/1/selection", {"ids": ["../../x"]}, 400),
+    ("post", "/api/generation/1/selection", {"ids": "VALID", "constraints": ["flying"]}, 400),
+    ("post", "/api/generation/1/selection", {"ids": "VALID", "constraints": "sitting"}, 400),
+    ("post", "/api/generation/1/selection", {"ids": "VALID", "constraints": [3]}, 400),
+    ("post", "/api/generation/1/selection", "not json", 415),
+    ("post", "/api/generation/1/selection", [1, 2], 400),
+    ("post", "/api/run", {"generation": 5}, 400),
+    ("post", "/api/run", {"generation": "2"}, 400),
+    ("post", "/api/run", {"generation": 0}, 400),
+    ("delete", "/api/run", None, 405),
+]
+
+
+def test_bad_requests_get_a_clear_4xx_and_change_nothing(project):
+    client = app_of(project)
+    valid = valid_ids(project)[:1]
+    before = mtimes(project)
+    for method, url, body, status in BAD_REQUESTS:
+        if isinstance(body, dict) and body.get("ids") == "VALID":
+            body = {**body, "ids": valid}
+        if isinstance(body, str):
+            resp = client.post(url, data=body, content_type="text/plain")
+        else:
+            resp = getattr(client, method)(url, **({} if body is None else {"json": body}))
+        assert resp.status_code == status, (method, url, body, resp.get_json())
+        assert resp.is_json and resp.get_json()["error"], (url, resp.data[:200])
+    assert mtimes(project) == before
+    assert not (project / "selections").exists()
+
+
+def test_a_run_makes_the_next_generation_with_the_picks_and_constraints(project):
+    client = app_of(project)
+    pick = valid_ids(project)[:2]
+    saved = client.post("/api/generation/1/selection",
+                        json={"ids": pick, "constraints": ["support"]})
+    assert saved.status_code == 200
+    start = client.post("/api/run", json={"generation": 2})
+    assert start.status_code == 202 and start.get_json()["state"] == "running"
+    again = client.post("/api/run", json={"generation": 2})
+    assert again.status_code == 409 and "still running" in again.get_json()["error"]
+    status = client.application.config["runner"].wait(timeout=600)
+    assert status["state"] == "finished", "\n".join(status["tail"])
+    assert status["done"] == status["total"] > 0
+    res = project / "results"
+    assert read(res / "gen1/selected.json")["ids"] == pick
+    plan = read(res / "gen2/crossover.json")
+    assert plan["selected"] == pick and plan["constraints"] == ["support"]
+    assert (res / "gen2/thumbs").is_dir() and (res / "studio/gen2.log").is_file()
+    assert (project / "selections/gen1.txt").read_text().split() == pick  # never rewritten
+    assert client.get("/api/generation/2").status_code == 200
+
+
+# ------------------------------------------------------------------ in a real browser
+needs_browser = pytest.mark.skipif(browser.missing() is not None,
+                                   reason=f"no headless browser: {browser.missing()}")
+
+
+@needs_browser
+def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
+    app = create_app("results", "selections", project, REPO / "Snakefile",
+                     project / "config.yaml", cores=2)
+    from selenium.webdriver.common.by import By
+
+    with browser.running(app) as url, browser.Browser() as web:
+        ms = web.open(f"{url}/generation/1")
+        d = web.driver
+        loaded = d.execute_script(
+            "return [...document.images].map((i) => i.complete && i.naturalWidth > 0)")
+        assert loaded and all(loaded)
+        assert len(d.find_elements(By.CSS_SELECTOR, ".card")) == len(valid_ids(project))
+        for box in d.find_elements(By.CSS_SELECTOR, ".pick-box:checked"):
+            box.click()
+        boxes = d.find_elements(By.CSS_SELECTOR, ".pick-box")
+        boxes[0].click()
+        boxes[-1].click()
+        want = [boxes[0].get_attribute("data-id"), boxes[-1].get_attribute("data-id")]
+        d.find_element(By.CSS_SELECTOR, ".label-box[value='support']").click()
+        web.screenshot(tmp_path / "generation.png")
+        d.find_element(By.ID, "save").click()
+        path = project / "selections" / "gen1.txt"
+        for _ in range(100):
+            if path.exists():
+                break
+            time.sleep(0.05)
+        assert read_selection(path, 1) == want
+        assert read_constraints(project / "selections/gen2.constraints.txt") == ["support"]
+
+        sid = want[0]
+        shape_ms = web.open(f"{url}/shape/{sid}")
+        assert browser.drawn_share(web.element_pixels("#view")) > 0.02
+        d.find_element(By.CSS_SELECTOR, "button.show").click()
+        assert "partial shape" in d.find_element(By.ID, "scores-note").text
+        lineage_ms = web.open(f"{url}/lineage")
+        assert len(d.find_elements(By.CSS_SELECTOR, "#tree .node")) == 4 + len(valid_ids(project))
+
+        web.open(f"{url}/generation/1")
+        d.find_element(By.ID, "run").click()
+        seen = []
+        for _ in range(1200):
+            bar = d.find_element(By.ID, "progress")
+            seen.append((bar.get_attribute("value"), bar.get_attribute("max")))
+            if d.find_elements(By.ID, "next-link"):
+                break
+            state = d.find_element(By.ID, "run-state").text
+            assert "failed" not in state, d.find_element(By.ID, "log").text
+            time.sleep(0.5)
+        assert d.find_elements(By.ID, "next-link"), seen[-3:]
+        assert any(v != "0" and v != t for v, t in seen), "no progress was shown on the way"
+        bar = d.find_element(By.ID, "progress")
+        assert bar.get_attribute("value") == bar.get_attribute("max") != "1"
+        assert read(project / "results/gen2/crossover.json")["selected"] == want
+    with capsys.disabled():
+        print(f"\nstudio in Chromium: generation page ({len(want)} picked of "
+              f"{len(valid_ids(project))}) ready in {ms:.0f} ms, shape page {shape_ms:.0f} ms, "
+              f"lineage {lineage_ms:.0f} ms")
+
+
+def test_fame_select_writes_the_next_constraints_too(project, capsys):
+    from fame.cli import main
+
+    pick = valid_ids(project)[:1]
+    sel, res = str(project / "selections"), str(project / "results")
+    with pytest.raises(SystemExit) as exc:
+        main(["select", "1", *pick, "--constraints", "flying", "--selections", sel,
+              "--results", res])
+    assert exc.value.code == 1 and "unknown label 'flying'" in capsys.readouterr().err
+    assert not (project / "selections").exists()  # refused before anything is written
+    main(["select", "1", *pick, "--constraints", "rolling", "--selections", sel, "--results", res])
+    assert read_selection(project / "selections/gen1.txt", 1) == pick
+    assert read_constraints(project / "selections/gen2.constraints.txt") == ["rolling"]
