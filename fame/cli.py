@@ -283,6 +283,8 @@ def cmd_studio(args):
         pass
     finally:
         server.server_close()
+        if app.config["runner"].stop():
+            print("stopped the generation that was running", flush=True)
 
 
 def cmd_export_points(args):

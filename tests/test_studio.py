@@ -184,7 +184,14 @@ def test_a_run_makes_the_next_generation_with_the_picks_and_constraints(project)
     assert plan["selected"] == pick and plan["constraints"] == ["support"]
     assert (res / "gen2/thumbs").is_dir() and (res / "studio/gen2.log").is_file()
     assert (project / "selections/gen1.txt").read_text().split() == pick  # never rewritten
-    assert client.get("/api/generation/2").status_code == 200
+    view = client.get("/api/generation/2").get_json()
+    assert view["constraints"] == ["support"] and view["out_of_date"] == []
+    other = [i for i in valid_ids(project) if i not in pick][:1]
+    client.post("/api/generation/1/selection", json={"ids": other, "constraints": []})
+    view = client.get("/api/generation/2").get_json()
+    assert view["out_of_date"] == ["the picks saved for generation 1 have not been run yet",
+                                   "the constraints saved for generation 2 have not been run yet"]
+    assert client.get("/api/generation/1").get_json()["next_out_of_date"] == view["out_of_date"]
 
 
 # ------------------------------------------------------------------ in a real browser
@@ -265,3 +272,20 @@ def test_fame_select_writes_the_next_constraints_too(project, capsys):
     main(["select", "1", *pick, "--constraints", "rolling", "--selections", sel, "--results", res])
     assert read_selection(project / "selections/gen1.txt", 1) == pick
     assert read_constraints(project / "selections/gen2.constraints.txt") == ["rolling"]
+
+
+def test_a_run_can_be_interrupted_and_run_again(project):
+    client = app_of(project)
+    runner = client.application.config["runner"]
+    assert client.post("/api/run", json={"generation": 2}).status_code == 202
+    for _ in range(300):  # until Snakemake has started its jobs
+        if runner.status()["total"] > 0:
+            break
+        time.sleep(0.1)
+    assert runner.stop() and runner.status()["state"] in ("running", "failed")
+    assert runner.wait(timeout=60)["state"] == "failed"
+    assert not runner.stop()  # nothing left to stop
+    assert client.post("/api/run", json={"generation": 2}).status_code == 202
+    status = runner.wait(timeout=600)
+    assert status["state"] == "finished", "\n".join(status["tail"])
+    assert (project / "results/gen2/ranked.json").is_file()

@@ -109,14 +109,31 @@ class ResultsFolder:
         text = path.read_text(encoding="utf-8", errors="replace")
         return [x for x in (line.split("#")[0].strip() for line in text.splitlines()) if x]
 
-    def _stale(self, n: int) -> bool:
-        """Whether generation ``n`` was made before its parents' selection last changed."""
+    def out_of_date(self, n: int) -> list:
+        """Why generation ``n`` is not what a run would make now (empty when it is): it was bred
+        from other parents than generation n-1's selection, or picks or constraints saved for
+        it have not been run yet."""
+        from ..evolution.selections import read_constraints
+
         if n == 0:
-            return False
-        before = self.root / f"gen{n - 1}" / "selected.json"
-        made = self.root / f"gen{n}" / "crossover.json"
-        return (before.is_file() and made.is_file()
-                and made.stat().st_mtime_ns < before.stat().st_mtime_ns)
+            return []
+        plan = _read(self.root / f"gen{n}" / "crossover.json")
+        parents = self._selected(n - 1).get("ids", [])
+        why = []
+        if plan.get("selected") != parents:
+            why.append(f"it was bred from other parents than generation {n - 1}'s selection")
+        picks = self._user_file(f"gen{n - 1}.txt")
+        if picks is not None and picks != parents:
+            why.append(f"the picks saved for generation {n - 1} have not been run yet")
+        path = self.selections / f"gen{n}.constraints.txt"
+        if path.is_file():
+            try:
+                saved = read_constraints(path)
+            except FameError:
+                saved = None
+            if saved != plan.get("constraints"):
+                why.append(f"the constraints saved for generation {n} have not been run yet")
+        return why
 
     def generation(self, n: int) -> dict:
         """A generation's page: its valid offspring (ranked first), its picks and constraints."""
@@ -161,9 +178,10 @@ class ResultsFolder:
         made = self.generations()
         return {"generation": n, "generations": made, "constraints": constraints,
                 "counts": counts, "selected_by": selected.get("by"),
-                "stale": self._stale(n), "offspring": entries,
+                "out_of_date": self.out_of_date(n), "offspring": entries,
                 "selection_file": pick, "next_constraints": next_constraints,
                 "next_made": n + 1 in made,
+                "next_out_of_date": self.out_of_date(n + 1) if n + 1 in made else [],
                 "labels": [{"name": x, "rgb": list(label_colour(x))} for x in LABELS],
                 "legend": [{"name": name, "rgb": list(rgb)}
                            for name, rgb in legend_entries(present)]}

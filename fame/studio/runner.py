@@ -116,6 +116,21 @@ class Runner:
             state["tail"] = list(self._tail)
         return state
 
+    def stop(self, timeout: float = 60.0) -> bool:
+        """Interrupt a run that is going (SIGINT, as Ctrl-C would: Snakemake stops its jobs and
+        removes their incomplete outputs); returns whether there was one."""
+        import signal
+
+        process = self._process
+        if process is None or process.poll() is not None:
+            return False
+        process.send_signal(signal.SIGINT)
+        try:
+            process.wait(timeout)
+        except subprocess.TimeoutExpired:
+            process.kill()
+        return True
+
     def wait(self, timeout: float | None = None) -> dict:
         """Block until the current run ends (for scripts and tests); its final status."""
         end = None if timeout is None else time.time() + timeout

@@ -34,11 +34,20 @@ function render() {
   document.getElementById("summary").textContent =
     `generation ${n}: ${counts}` + (view.constraints.length ? `; constraints ${view.constraints.join(", ")}` : "");
   document.title = `FAME studio: generation ${n}`;
-  document.getElementById("stale").hidden = !view.stale;
+  const stale = document.getElementById("stale");
+  stale.hidden = !view.out_of_date.length;
+  stale.textContent = `Generation ${n} is out of date: ${view.out_of_date.join("; ")}. ` +
+    `Run it from generation ${n - 1}'s page to remake it.`;
   document.getElementById("controls-title").textContent = `Breed generation ${n + 1}`;
   document.getElementById("pick-note").textContent = view.selection_file
     ? `Ticked: your picks in selections/gen${n}.txt.`
     : `Ticked: the ${picks.size} parents the workflow took (${view.selected_by}); save to make them your picks.`;
+  if (view.next_out_of_date.length) {
+    document.getElementById("pick-note").append(` Generation ${n + 1} is out of date: ` +
+      `${view.next_out_of_date.join("; ")}; run it to remake it.`);
+  } else if (view.next_made) {
+    document.getElementById("pick-note").append(` Generation ${n + 1} was bred from these.`);
+  }
   const next = view.next_constraints ?? (view.constraints || []);
   document.getElementById("constraints").replaceChildren(
     el("span", { class: "note" }, `Labels every offspring of generation ${n + 1} keeps: `),
