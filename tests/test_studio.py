@@ -278,12 +278,10 @@ def test_a_run_can_be_interrupted_and_run_again(project):
     client = app_of(project)
     runner = client.application.config["runner"]
     assert client.post("/api/run", json={"generation": 2}).status_code == 202
-    for _ in range(300):  # until Snakemake has started its jobs
-        if runner.status()["total"] > 0:
-            break
-        time.sleep(0.1)
-    assert runner.stop() and runner.status()["state"] in ("running", "failed")
-    assert runner.wait(timeout=60)["state"] == "failed"
+    time.sleep(1.0)  # Snakemake is still building its DAG: well before the run could end
+    assert runner.stop()
+    stopped = runner.wait(timeout=60)
+    assert stopped["state"] == "failed" and stopped["returncode"] != 0
     assert not runner.stop()  # nothing left to stop
     assert client.post("/api/run", json={"generation": 2}).status_code == 202
     status = runner.wait(timeout=600)
