@@ -8,6 +8,7 @@ rule matching_experiment:
         parents=expand(f"{config['parents']}/{{id}}.json", id=PARENT_IDS),
     output:
         report="results/matching/experiment.json",
+        timings="benchmarks/matching/experiment.json",
         tables="results/matching/tables.md",
         hybrids=directory("results/matching/hybrids"),
         scores=directory("results/matching/scores"),

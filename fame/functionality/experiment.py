@@ -221,7 +221,9 @@ def write(hybrids, models, params, repeats, output, log=None) -> dict:
     Parameters
     ----------
     output : object
-        With paths ``report`` (the JSON), ``tables`` (the Markdown) and folders
+        With paths ``report`` (the JSON, without timings), ``timings`` (the
+        seconds of every run, see :func:`split_timings`), ``tables`` (the
+        Markdown, with the seconds) and folders
         ``hybrids`` (the hybrids, ``ID.json`` + ``ID.ply``) and ``scores``
         (``ID/RUN.json`` score artefacts).
     """
@@ -238,10 +240,31 @@ def write(hybrids, models, params, repeats, output, log=None) -> dict:
         for name, data in per_run.items():
             validate(data, "scores")
             write_json(scores_dir / shape_id / f"{name}.json", data)
-    write_json(output.report, result)
     with atomic_path(output.tables) as tmp:
         Path(tmp).write_text(tables_markdown(result, "sheets"))
+    report, timings = split_timings(result)
+    write_json(output.report, report)
+    write_json(output.timings, timings)
     return result
+
+
+def split_timings(result) -> tuple:
+    """The experiment's report without its timings, and the timings alone.
+
+    The report (``experiment.json``) is then the same for every run with the
+    same inputs; the seconds, which differ from run to run, go to a benchmark
+    file (``benchmarks/matching/experiment.json``).
+    """
+    import copy
+
+    report = copy.deepcopy(result)
+    timings = {"format": "fame-matching-timings/1", "repeats": result["repeats"],
+               "shapes": {}, "seconds": report["summary"].pop("seconds"),
+               "seconds_max": report["summary"].pop("seconds_max")}
+    for shape in report["shapes"]:
+        timings["shapes"][shape["id"]] = {name: m.pop("seconds")
+                                          for name, m in shape["methods"].items()}
+    return report, timings
 
 
 def sheets_from_files(report, hybrids_dir, out_dir) -> list:

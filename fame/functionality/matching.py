@@ -464,7 +464,11 @@ def match_shape(shape, props, graph, models, method: str = "reverse-beam", width
 
 
 def scores_artefact(ps: PartialShapes, result: Match) -> dict:
-    """The per-shape score artefact (``schemas/scores.schema.json``)."""
+    """The per-shape score artefact (``schemas/scores.schema.json``).
+
+    It holds no timing, so that the same inputs give the same bytes; the search's
+    seconds are in ``result.seconds`` for logs and benchmarks.
+    """
     categories = {}
     for c in ps.models:
         best = result.best[c]
@@ -479,5 +483,4 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
             "relevant": result.relevant, "searched": result.searched, "categories": categories,
             "s_p": round(result.s_p, 5), "s_m": result.s_m,
             "evaluations": result.evaluations,
-            "category_evaluations": result.category_evaluations,
-            "seconds": round(result.seconds, 5)}
+            "category_evaluations": result.category_evaluations}
