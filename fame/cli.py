@@ -263,6 +263,25 @@ def cmd_select(args):
         print(f"wrote {path}: generation {nxt} keeps {', '.join(labels) or 'no required label'}")
 
 
+def cmd_compare(args):
+    from .reproducible import compare, identical
+
+    report = compare(args.a, args.b)
+    if args.json:
+        print(json.dumps(report))
+    else:
+        print(f"{report['same']} of {report['files']} JSON and PLY artefacts are the same")
+        for rel in report["differ"]:
+            where = report["where"].get(rel)
+            print(f"differs: {rel}" + (f" (first at {where})" if where else ""))
+        for rel in report["only_a"]:
+            print(f"only in {args.a}: {rel}")
+        for rel in report["only_b"]:
+            print(f"only in {args.b}: {rel}")
+    if not identical(report):
+        sys.exit(1)
+
+
 def cmd_studio(args):
     from .studio.server import create_app, serve
 
@@ -445,6 +464,14 @@ def parser() -> argparse.ArgumentParser:
                    help="also write selections/genN+1.constraints.txt: the labels every "
                         "offspring of generation N+1 keeps (none given: unconstrained)")
     s.set_defaults(func=cmd_select)
+
+    s = sub.add_parser("compare", help="are two runs the same? compare the JSON and PLY "
+                                       "artefacts of two results folders byte for byte "
+                                       "(exit status 1 when they differ)")
+    s.add_argument("a", help="a results folder")
+    s.add_argument("b", help="another results folder")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
+    s.set_defaults(func=cmd_compare)
 
     s = sub.add_parser("studio", help="steer the evolution from the browser: a local web page "
                                       "over the results folder")

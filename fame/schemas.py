@@ -115,11 +115,14 @@ def read_json(path, name: str | None = None):
     """
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise FameError("file not found", path) from None
     except OSError as exc:
         raise FameError(f"cannot read file: {exc.strerror}", path) from None
+    except UnicodeDecodeError as exc:
+        raise FameError(f"not UTF-8 text (byte {exc.start}); expected JSON in UTF-8",
+                        path) from None
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:

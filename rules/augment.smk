@@ -148,6 +148,9 @@ rule augment_summary:
         summary="results/augment/summary.json",
         plot=report("results/augment/accuracy.png", caption="../report/augment_accuracy.rst",
                     category="Augmentation"),
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/augment/summary.log",
     conda:

@@ -5,6 +5,15 @@ from pathlib import Path
 from fame.vocab import CATEGORIES
 
 PARENT_IDS = sorted(p.stem for p in Path(config["parents"]).glob("*.json"))
+_input_ids = [entry["id"] for entry in config["inputs"]]
+_repeated = sorted({i for i in _input_ids if _input_ids.count(i) > 1})
+if _repeated:
+    raise ValueError(f"config.yaml [inputs]: ids {_repeated} appear more than once; each input "
+                     "needs an id of its own")
+for _k, _entry in enumerate(config["inputs"]):
+    if not Path(_entry["path"]).exists():
+        raise ValueError(f"config.yaml [inputs/{_k}/path]: source not found: {_entry['path']}; "
+                         "expected a mesh file or a folder of part meshes")
 INPUTS = {entry["id"]: entry for entry in config["inputs"]}
 SHAPE_IDS = [*PARENT_IDS, *sorted(INPUTS)]
 # Categories with a functionality model: the configured library kinds that are categories.

@@ -6,6 +6,9 @@ rule lfd_library:
         "results/library/{kind}",
     output:
         directory("results/lfd/library/{kind}"),
+    resources:
+        mem_mb=2000,
+        runtime=20,
     log:
         "logs/lfd_library/{kind}.log",
     conda:
@@ -27,6 +30,9 @@ rule library_diversity:
         fraction=config["diversity"]["fraction"],
         seed=config["seed"],
         shown=config["diversity"]["shown"],
+    resources:
+        mem_mb=3000,
+        runtime=20,
     log:
         "logs/library_diversity.log",
     conda:
@@ -50,6 +56,9 @@ rule matching_gallery:
         rank_by=config["gallery"]["rank_by"],
         fraction=config["diversity"]["fraction"],
         seed=config["seed"],
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/matching_gallery.log",
     conda:

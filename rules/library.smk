@@ -7,6 +7,9 @@ rule library:
     params:
         n_shapes=config["library"]["count"],
         seed=config["library"]["seed"],
+    resources:
+        mem_mb=2000,
+        runtime=20,
     log:
         "logs/library/{kind}.log",
     conda:
@@ -23,6 +26,9 @@ rule library_sheet:
                subcategory="{kind}"),
     params:
         shown=12,
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/library_sheet/{kind}.log",
     conda:

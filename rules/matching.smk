@@ -14,6 +14,9 @@ rule matching_experiment:
         scores=directory("results/matching/scores"),
     params:
         repeats=config["matching"]["repeats"],
+    resources:
+        mem_mb=3000,
+        runtime=30,
     log:
         "logs/matching/experiment.log",
     conda:
@@ -29,6 +32,9 @@ rule matching_sheets:
     output:
         report(directory("results/matching/sheets"), patterns=["{name}.png"],
                caption="../report/matching.rst", category="Partial matching"),
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/matching/sheets.log",
     conda:

@@ -7,6 +7,9 @@ rule scenes:
         points="results/preprocess/library/{kind}",
     output:
         directory("results/scenes/{kind}"),
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/scenes/{kind}.log",
     conda:
@@ -27,6 +30,9 @@ rule model:
         category=alternatives(MODEL_CATEGORIES),
     params:
         relevance=config.get("models", {}).get("relevance", "fisher"),
+    resources:
+        mem_mb=3000,
+        runtime=30,
     log:
         "logs/model/{category}.log",
     conda:
@@ -40,6 +46,9 @@ rule normalization:
         expand("results/models/{category}.json", category=MODEL_CATEGORIES),
     output:
         "results/models/normalization.json",
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/normalization.log",
     conda:
@@ -60,6 +69,9 @@ rule evaluate_models:
                              category="Functionality models"),
     params:
         settings=config.get("models", {}),
+    resources:
+        mem_mb=3000,
+        runtime=30,
     log:
         "logs/evaluate_models.log",
     conda:
@@ -76,6 +88,9 @@ rule scene_sheet:
     output:
         report("results/scenes/sheet.png", caption="../report/scenes.rst",
                category="Functionality models"),
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/scene_sheet.log",
     conda:

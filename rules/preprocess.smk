@@ -10,6 +10,9 @@ rule parent:
         mesh="results/shapes/{id}.ply",
     wildcard_constraints:
         id=alternatives(PARENT_IDS),
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/parent/{id}.log",
     conda:
@@ -28,6 +31,9 @@ rule import_shape:
         id=alternatives(sorted(INPUTS)),
     params:
         entry=lambda wc: INPUTS[wc.id],
+    resources:
+        mem_mb=2000,
+        runtime=10,
     log:
         "logs/import/{id}.log",
     conda:
@@ -42,6 +48,9 @@ rule sample:
         mesh="results/shapes/{id}.ply",
     output:
         "results/shapes/{id}.points.ply",
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/sample/{id}.log",
     conda:
@@ -56,6 +65,9 @@ rule contacts:
         mesh="results/shapes/{id}.ply",
     output:
         "results/shapes/{id}.contacts.json",
+    resources:
+        mem_mb=1500,
+        runtime=10,
     log:
         "logs/contacts/{id}.log",
     conda:
@@ -72,6 +84,9 @@ rule label:
         models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
     output:
         "results/shapes/{id}.labels.json",
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/label/{id}.log",
     conda:
@@ -88,6 +103,9 @@ rule groups:
         labels="results/shapes/{id}.labels.json",
     output:
         "results/shapes/{id}.groups.json",
+    resources:
+        mem_mb=1000,
+        runtime=5,
     log:
         "logs/groups/{id}.log",
     conda:
@@ -101,6 +119,9 @@ rule preprocess_library:
         "results/library/{kind}",
     output:
         directory("results/preprocess/library/{kind}"),
+    resources:
+        mem_mb=2000,
+        runtime=20,
     log:
         "logs/preprocess_library/{kind}.log",
     conda:

@@ -15,6 +15,10 @@ import numpy as np
 from ..cleaning import clean_mesh
 from ..errors import FameError
 
+#: Largest coordinate magnitude accepted (a kilometre in millimetres is 1e6; beyond 1e9 the
+#: geometry loses precision and areas overflow).
+MAX_COORDINATE = 1e9
+
 
 @dataclass
 class SourcePart:
@@ -103,6 +107,12 @@ def check_raw(part: SourcePart) -> None:
         bad = int(np.nonzero(~finite)[0][0])
         raise part.error(f"non-finite vertex coordinates (first at vertex {bad}); "
                          "expected finite numbers")
+    big = np.abs(v).max(axis=1) > MAX_COORDINATE
+    if big.any():
+        bad = int(np.nonzero(big)[0][0])
+        raise part.error(f"vertex {bad} has coordinates of {np.abs(v[bad]).max():.3g}; expected "
+                         f"coordinates of at most {MAX_COORDINATE:.0e} in magnitude (wrong units "
+                         "or a broken file?)")
     check_area(part, part.mesh)
 
 

@@ -23,6 +23,7 @@ with every character outside ``[A-Za-z0-9_.-]`` replaced by ``_``
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 
@@ -168,6 +169,12 @@ def part_file(folder, name: str, listed_in, field=None) -> Path:
     field : str, optional
         Field of ``listed_in`` holding ``name``.
     """
+    try:
+        name.encode("utf-8")
+    except UnicodeEncodeError:  # a name whose bytes are not UTF-8 (Python keeps them escaped)
+        shown = os.fsencode(name).decode("utf-8", errors="backslashreplace")
+        raise FameError(f"part file name {shown!r} is not UTF-8; rename the file",
+                        listed_in, field) from None
     rel = Path(name)
     if rel.is_absolute() or re.match(r"([A-Za-z]:)?[/\\]", name) or ".." in rel.parts:
         raise FameError(f"part file {name!r} points outside the model folder; "

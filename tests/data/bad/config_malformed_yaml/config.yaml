@@ -1,0 +1,3 @@
+evolution:
+  generations: [3
+  seed: 0

@@ -1,0 +1,6 @@
+what: a misspelt config key
+workflow:
+  config:
+    evolution:
+      generatoins: 3
+error: generatoins

@@ -1,0 +1,7 @@
+what: a constraint label FAME does not know
+workflow:
+  config:
+    evolution:
+      constraints:
+      - flying
+error: flying

@@ -1,0 +1,5 @@
+what: a part graph cut off in the middle
+cli:
+- inspect
+- '{case}/shape/chair.json'
+error: chair.json

@@ -1,0 +1,5 @@
+what: a part labelled with a label FAME does not know
+cli:
+- inspect
+- '{case}/shape/chair.json'
+error: flying

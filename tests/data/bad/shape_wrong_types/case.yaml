@@ -1,0 +1,5 @@
+what: parts is a string, not a list
+cli:
+- inspect
+- '{case}/shape/chair.json'
+error: parts
