@@ -38,6 +38,22 @@ def reason_kind(reason: str) -> str:
     return "other"
 
 
+def offspring_descriptor(plan: dict, gen_dir, sid: str):
+    """An offspring's light field descriptor; a broken or missing one is refused with the way
+    to remake it (delete it and the shard artefact whose job made it: that job then remakes
+    this offspring alone and reuses the others)."""
+    from .. import lfd
+    from .offspring import paths
+
+    path = paths(gen_dir, sid)["lfd"]
+    try:
+        return lfd.load_descriptor(path)
+    except FameError as exc:
+        shard = next((k for k, ids in enumerate(plan["shards"]) if sid in ids), None)
+        raise FameError(f"{exc}; to remake it, delete it and {Path(gen_dir).name}/shards/"
+                        f"{shard}.json and run again") from None
+
+
 def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
               rank_by: str = "s_p") -> tuple:
     """``candidates.json``, ``diverse.json`` and ``ranked.json`` of one generation.
@@ -61,7 +77,7 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
     valid = [c["id"] for c in plan["candidates"] if records.get(c["id"], {}).get("status")
              == "offspring"]
     if valid:
-        distance = lfd.pairwise([lfd.load_descriptor(paths(gen_dir, i)["lfd"]) for i in valid])
+        distance = lfd.pairwise([offspring_descriptor(plan, gen_dir, i) for i in valid])
     else:
         distance = np.zeros((0, 0))
     diverse = diverse_artefact(valid, distance, fraction, seed)
