@@ -53,12 +53,19 @@ SlurmdLogFile=/var/log/slurm/slurmd.log
 NodeName=$host CPUs=$cpus RealMemory=$memory State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
-export SLURM_CONF="$conf/slurm.conf"
+# The jobs' own srun reads the default place, /etc/slurm/slurm.conf: put it there for the
+# run, and give back any that was there before.
+mkdir -p /etc/slurm
+if [ -e /etc/slurm/slurm.conf ]; then mv /etc/slurm/slurm.conf "$conf/slurm.conf.before"; fi
+cp "$conf/slurm.conf" /etc/slurm/slurm.conf
+export SLURM_CONF=/etc/slurm/slurm.conf
 
 pids=()
 stop() {
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
+  rm -f /etc/slurm/slurm.conf
+  if [ -e "$conf/slurm.conf.before" ]; then mv "$conf/slurm.conf.before" /etc/slurm/slurm.conf; fi
   echo "stopped the SLURM daemons"
 }
 trap stop EXIT
@@ -89,5 +96,5 @@ start=$(date +%s)
 (cd "$cluster_dir" && PYTHONPATH="$cluster_dir" snakemake --profile profiles/slurm \
    --slurm-status-command squeue --slurm-init-seconds-before-status-checks 5 \
    > "$work/cluster.log" 2>&1) || { tail -40 "$work/cluster.log"; exit 1; }
-echo "SLURM run: $(( $(date +%s) - start )) s ($(grep -c 'Submitted job' "$work/cluster.log" || true) jobs submitted; log $work/cluster.log)"
+echo "SLURM run: $(( $(date +%s) - start )) s ($(grep -c 'has been submitted with SLURM jobid' "$work/cluster.log" || true) jobs submitted; log $work/cluster.log)"
 PYTHONPATH="$cluster_dir" python -m fame.cli compare "$local_dir/results" "$cluster_dir/results"
