@@ -280,8 +280,9 @@ def test_a_run_can_be_interrupted_and_run_again(project):
     assert client.post("/api/run", json={"generation": 2}).status_code == 202
     time.sleep(1.0)  # Snakemake is still building its DAG: well before the run could end
     assert runner.stop()
-    stopped = runner.wait(timeout=60)
-    assert stopped["state"] == "failed" and stopped["returncode"] != 0
+    stopped = runner.wait(timeout=90)
+    assert stopped["state"] == "stopped"
+    assert not (project / "results/gen2/ranked.json").exists()
     assert not runner.stop()  # nothing left to stop
     assert client.post("/api/run", json={"generation": 2}).status_code == 202
     status = runner.wait(timeout=600)

@@ -81,9 +81,10 @@ class Runner:
             log_path = self.log_dir / f"gen{generation}.log"
             env = {**os.environ, "PYTHONUNBUFFERED": "1"}
             log = open(log_path, "w", encoding="utf-8")
-            self._process = subprocess.Popen(
+            self._process = subprocess.Popen(  # its own process group, for stop()
                 self.command(generation), cwd=self.workdir, stdout=subprocess.PIPE,
-                stderr=subprocess.STDOUT, text=True, errors="replace", env=env)
+                stderr=subprocess.STDOUT, text=True, errors="replace", env=env,
+                start_new_session=True)
             self._tail.clear()
             self._state = {"state": "running", "generation": generation, "done": 0, "total": 0,
                            "returncode": None, "started": time.time(), "seconds": None,
@@ -103,32 +104,43 @@ class Runner:
                         self._state["done"], self._state["total"] = map(int, match.groups())
             code = process.wait()
         with self._lock:
-            self._state.update(state="finished" if code == 0 else "failed", returncode=code,
+            ended = ("stopped" if self._state.pop("stopping", False)
+                     else "finished" if code == 0 else "failed")
+            self._state.update(state=ended, returncode=code,
                                seconds=round(time.time() - self._state["started"], 1))
             if code == 0 and self._state["total"] == 0:  # nothing was left to do
                 self._state["done"] = self._state["total"] = 1
 
     def status(self) -> dict:
-        """The run's state (``idle``, ``running``, ``finished`` or ``failed``), jobs done and
-        total, and the last lines of its log."""
+        """The run's state (``idle``, ``running``, ``finished``, ``failed`` or ``stopped``),
+        jobs done and total, and the last lines of its log."""
         with self._lock:
             state = dict(self._state)
             state["tail"] = list(self._tail)
         return state
 
-    def stop(self, timeout: float = 60.0) -> bool:
-        """Interrupt a run that is going (SIGINT, as Ctrl-C would: Snakemake stops its jobs and
-        removes their incomplete outputs); returns whether there was one."""
+    def stop(self, grace: float = 20.0) -> bool:
+        """Interrupt a run that is going, as Ctrl-C would: SIGINT to Snakemake and its jobs
+        (Snakemake removes their incomplete outputs), then SIGTERM and SIGKILL to whatever is
+        still running after ``grace`` seconds each. The run ends as ``stopped``; returns
+        whether there was one."""
         import signal
 
         process = self._process
         if process is None or process.poll() is not None:
             return False
-        process.send_signal(signal.SIGINT)
-        try:
-            process.wait(timeout)
-        except subprocess.TimeoutExpired:
-            process.kill()
+        with self._lock:
+            self._state["stopping"] = True
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+            try:
+                os.killpg(process.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                process.wait(grace)
+                break
+            except subprocess.TimeoutExpired:
+                continue
         return True
 
     def wait(self, timeout: float | None = None) -> dict:
