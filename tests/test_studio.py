@@ -278,7 +278,10 @@ def test_a_run_can_be_interrupted_and_run_again(project):
     client = app_of(project)
     runner = client.application.config["runner"]
     assert client.post("/api/run", json={"generation": 2}).status_code == 202
-    time.sleep(1.0)  # Snakemake is still building its DAG: well before the run could end
+    for _ in range(600):  # until the generation's first job (its crossover plan) has started
+        if any("crossover" in line for line in runner.status()["tail"]):
+            break
+        time.sleep(0.05)
     assert runner.stop()
     stopped = runner.wait(timeout=90)
     assert stopped["state"] == "stopped"

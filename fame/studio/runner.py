@@ -25,6 +25,15 @@ def generation_targets(results: str, generation: int) -> list:
             for name in ("ranked.json", "selected.json", "gallery.png", "thumbs")]
 
 
+def _interruptible() -> None:
+    """In the child before it starts: Ctrl-C's signal does its default again, even where the
+    studio was started with it ignored (``nohup``, a background job), so that :meth:`Runner.stop`
+    interrupts Snakemake."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 class Runner:
     """Runs ``snakemake`` for one generation at a time and follows its progress.
 
@@ -84,7 +93,7 @@ class Runner:
             self._process = subprocess.Popen(  # its own process group, for stop()
                 self.command(generation), cwd=self.workdir, stdout=subprocess.PIPE,
                 stderr=subprocess.STDOUT, text=True, errors="replace", env=env,
-                start_new_session=True)
+                start_new_session=True, preexec_fn=_interruptible)
             self._tail.clear()
             self._state = {"state": "running", "generation": generation, "done": 0, "total": 0,
                            "returncode": None, "started": time.time(), "seconds": None,
