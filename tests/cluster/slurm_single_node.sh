@@ -64,12 +64,16 @@ pids=()
 stop() {
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
   wait 2>/dev/null || true
+  if [ "${started_munge:-0}" = 1 ]; then pkill -x munged || true; fi
   rm -f /etc/slurm/slurm.conf
   if [ -e "$conf/slurm.conf.before" ]; then mv "$conf/slurm.conf.before" /etc/slurm/slurm.conf; fi
   echo "stopped the SLURM daemons"
 }
 trap stop EXIT
-pgrep -x munged >/dev/null || su -s /bin/sh munge -c /usr/sbin/munged
+started_munge=0
+if ! pgrep -x munged >/dev/null; then
+  su -s /bin/sh munge -c /usr/sbin/munged && started_munge=1
+fi
 slurmctld -D -f "$SLURM_CONF" > "$work/slurmctld.out" 2>&1 & pids+=($!)
 slurmd -D -f "$SLURM_CONF" > "$work/slurmd.out" 2>&1 & pids+=($!)
 for _ in $(seq 60); do
