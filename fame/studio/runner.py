@@ -66,8 +66,12 @@ class Runner:
 
     def command(self, generation: int) -> list:
         """The Snakemake command line of a run of ``generation``."""
+        # --rerun-incomplete: a run stopped half-way leaves Snakemake's marks of incomplete
+        # files, which the next run remakes (artefacts are written atomically, so nothing
+        # half-written is ever taken as finished)
         cmd = [sys.executable, "-m", "snakemake", *generation_targets(self.results, generation),
-               "--cores", str(self.cores), "--directory", str(self.workdir)]
+               "--cores", str(self.cores), "--directory", str(self.workdir),
+               "--rerun-incomplete"]
         if self.snakefile:
             cmd += ["--snakefile", str(self.snakefile)]
         if self.configfile:  # last: it takes every value that follows
