@@ -87,7 +87,12 @@ def labels_present(shapes) -> list:
 
     In the order of :data:`fame.vocab.LABELS`, with ``None`` (unlabeled) last.
     """
-    used = {p.label for s in shapes for p in s.parts}
+    return ordered_labels({p.label for s in shapes for p in s.parts})
+
+
+def ordered_labels(used) -> list:
+    """The labels of ``used`` in the order of :data:`fame.vocab.LABELS`, ``None`` last."""
+    used = set(used)
     return [lab for lab in LABELS if lab in used] + ([None] if None in used else [])
 
 

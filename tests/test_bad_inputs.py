@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from test_evolution_workflow import mtimes, small_config, snakemake
+from test_evolution_workflow import copy_workdir, mtimes, small_config, snakemake
 
 CORPUS = Path(__file__).parent / "data" / "bad"
 CASES = sorted(p.name for p in CORPUS.iterdir() if (p / "case.yaml").is_file())
@@ -111,8 +111,7 @@ def base_config():
 def test_each_case_through_the_workflow(name, tmp_path, workflow_base):
     spec = spec_of(name)
     how = spec["workflow"]
-    workdir = tmp_path / "work"
-    shutil.copytree(workflow_base, workdir, symlinks=True)
+    workdir = copy_workdir(workflow_base, tmp_path)
     case = materialise(name, tmp_path)
     config, args, target = base_config(), ["-n"], []
     if "input" in how:

@@ -56,11 +56,16 @@ def base(tmp_path_factory):
     return workdir
 
 
+def copy_workdir(source, tmp_path):
+    """A copy of a made workdir (``tmp_path/work``) that a test may change."""
+    target = tmp_path / "work"
+    shutil.copytree(source, target, symlinks=True)
+    return target
+
+
 @pytest.fixture()
 def workdir(base, tmp_path):
-    target = tmp_path / "work"
-    shutil.copytree(base, target, symlinks=True)
-    return target
+    return copy_workdir(base, tmp_path)
 
 
 def targets(generations):

@@ -3,7 +3,6 @@ files it writes and refuses to write, a generation run through Snakemake, and th
 real headless Chromium (skipped, with the reason, where Chromium is not installed)."""
 
 import io
-import shutil
 import time
 from pathlib import Path
 
@@ -13,7 +12,8 @@ import pytest
 from fame.evolution.selections import read_constraints, read_selection
 from fame.studio import browser
 from fame.studio.server import create_app
-from test_evolution_workflow import REPO, mtimes, read, snakemake, write_config
+from test_evolution_workflow import (REPO, copy_workdir, mtimes, read, snakemake,
+                                     write_config)
 
 
 @pytest.fixture(scope="module")
@@ -29,9 +29,7 @@ def evolved(tmp_path_factory):
 
 @pytest.fixture()
 def project(evolved, tmp_path):
-    target = tmp_path / "work"
-    shutil.copytree(evolved, target, symlinks=True)
-    return target
+    return copy_workdir(evolved, tmp_path)
 
 
 def app_of(workdir):

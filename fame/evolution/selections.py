@@ -20,6 +20,23 @@ def valid_ids(summary: dict) -> list:
     return [c["id"] for c in summary["shapes"] if c["status"] in VALID]
 
 
+def listed(path, what: str) -> list:
+    """``(line number, entry)`` of a user's list file (the ``what`` in errors): one entry per
+    line, ``#`` starts a comment, blank lines skipped.
+
+    Raises
+    ------
+    FameError
+        For a file that cannot be read or is not UTF-8.
+    """
+    path = Path(path)
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FameError(f"cannot read the {what}: {exc}", path) from None
+    return [(k + 1, x) for k, x in enumerate(line.split("#")[0].strip() for line in lines) if x]
+
+
 def read_selection(path, generation: int, known=None) -> list:
     """The ids of a user's selection file ``selections/genN.txt`` (one per line, ``#`` comments).
 
@@ -33,13 +50,7 @@ def read_selection(path, generation: int, known=None) -> list:
     FameError
         For an empty file, an id of another generation, or an unknown id.
     """
-    path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FameError(f"cannot read the selection: {exc}", path) from None
-    ids = [line.split("#")[0].strip() for line in lines]
-    ids = list(dict.fromkeys(i for i in ids if i))
+    ids = list(dict.fromkeys(x for _, x in listed(path, "selection")))
     if not ids:
         raise FameError("the selection names no shape (one id per line)", path)
     for k, sid in enumerate(ids):
@@ -119,11 +130,13 @@ def write_selection(generation: int, ids, folder="selections", results="results"
 
 def _initial_ids(results) -> list:
     """The initial parents' ids, from ``results/gen0/selected.json`` or its folder."""
-    folder = Path(results) / "gen0" / "offspring"
-    ids = [p.stem for p in folder.glob("*.json") if p.stem.count(".") == 0]
+    from .offspring import shape_ids
+
+    ids = shape_ids(Path(results) / "gen0")
     if not ids:
-        raise FameError("generation 0 has not been made: run the workflow first", folder)
-    return sorted(ids)
+        raise FameError("generation 0 has not been made: run the workflow first",
+                        Path(results) / "gen0" / "offspring")
+    return ids
 
 
 def constraints_path(folder, generation: int) -> Path:
@@ -142,19 +155,11 @@ def read_constraints(path) -> list:
     """
     from ..vocab import LABELS
 
-    path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FameError(f"cannot read the constraints: {exc}", path) from None
     labels = []
-    for k, line in enumerate(lines):
-        label = line.split("#")[0].strip()
-        if not label:
-            continue
+    for line, label in listed(path, "constraints"):
         if label not in LABELS:
             raise FameError(f"unknown label {label!r}; expected one of {', '.join(LABELS)}",
-                            path, f"line {k + 1}")
+                            path, f"line {line}")
         labels.append(label)
     return sorted(set(labels))
 

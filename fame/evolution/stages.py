@@ -168,12 +168,12 @@ def thumbnails(index_path, out_dir, size: int, log=print) -> list:
     """
     from ..render import thumbnails as draw
     from ..shape import load_shape
-    from .offspring import paths
+    from .offspring import paths, shape_ids
     from .selections import valid_ids
 
     gen_dir = Path(index_path).parent
     if Path(index_path).name == "selected.json":
-        ids = sorted(p.stem for p in (gen_dir / "offspring").glob("*.json") if "." not in p.stem)
+        ids = shape_ids(gen_dir)
     else:
         ids = valid_ids(read_json(index_path))
     Path(out_dir).mkdir(parents=True, exist_ok=True)

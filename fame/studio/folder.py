@@ -103,11 +103,11 @@ class ResultsFolder:
         return _read(path) if path.is_file() else {"ids": [], "by": None}
 
     def _user_file(self, name: str) -> list | None:
+        """The entries of a user's file in ``selections/`` (``None`` without one)."""
+        from ..evolution.selections import listed
+
         path = self.selections / name
-        if not path.is_file():
-            return None
-        text = path.read_text(encoding="utf-8", errors="replace")
-        return [x for x in (line.split("#")[0].strip() for line in text.splitlines()) if x]
+        return [x for _, x in listed(path, name)] if path.is_file() else None
 
     def out_of_date(self, n: int) -> list:
         """Why generation ``n`` is not what a run would make now (empty when it is): it was bred
@@ -137,22 +137,22 @@ class ResultsFolder:
 
     def generation(self, n: int) -> dict:
         """A generation's page: its valid offspring (ranked first), its picks and constraints."""
-        from ..render import label_colour, legend_entries, labels_present
-        from ..shape import load_shape
+        from ..evolution.offspring import shape_ids
+        from ..render import label_colour, legend_entries, ordered_labels
         from ..vocab import LABELS
 
         folder = self.generation_dir(n)
         selected = self._selected(n)
         thumbs = folder / "thumbs"
         if n == 0:
-            ids = sorted(p.stem for p in (folder / "offspring").glob("*.json") if "." not in p.stem)
-            shapes = {sid: load_shape(folder / "offspring" / f"{sid}.json") for sid in ids}
+            graphs = {sid: _read(folder / "offspring" / f"{sid}.json")
+                      for sid in shape_ids(folder)}  # the part graphs; no mesh is needed here
             entries = [{"id": sid, "rank": None, "status": "parent", "s_p": None, "s_m": None,
-                        "labels": sorted({p.label for p in s.parts if p.label}),
-                        "categories": s.categories, "parents": [], "operation": None,
-                        "validity": None} for sid, s in shapes.items()]
-            present = labels_present(shapes.values())
-            constraints, counts = [], {"parents": len(ids)}
+                        "labels": sorted({p["label"] for p in g["parts"] if p.get("label")}),
+                        "categories": g["categories"], "parents": [], "operation": None,
+                        "validity": None} for sid, g in graphs.items()]
+            present = ordered_labels(p.get("label") for g in graphs.values() for p in g["parts"])
+            constraints, counts = [], {"parents": len(graphs)}
         else:
             summary = _read(folder / "candidates.json")
             ranked = {e["id"]: e for e in _read(folder / "ranked.json")["shapes"]}
@@ -165,8 +165,7 @@ class ResultsFolder:
                         "categories": [ranked[c["id"]]["category"]] if c["id"] in ranked else [],
                         "parents": c.get("parents", []), "operation": c.get("operation"),
                         "validity": c.get("validity")} for c in valid]
-            labels = {x for e in entries for x in e["labels"]}
-            present = [x for x in LABELS if x in labels]
+            present = ordered_labels(x for e in entries for x in e["labels"])
             constraints, counts = summary.get("constraints", []), summary.get("statuses", {})
         chosen = set(selected.get("ids", []))
         for e in entries:
