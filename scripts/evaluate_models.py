@@ -15,7 +15,7 @@ def job(smk, log):
                              seed=cfg["heldout_seed"], real_data=cfg["real_data"], log=log)
     write_json(smk.output.report, result)
     log(f"top1 {result['top1']:.3f}, margin median {result['margin_median']}, "
-        f"p10 {result['margin_p10']}, AUC median {result['auc_median']:.3f}, "
+        f"p10 {result['margin_p10']}, ceiling {result['margin_ceiling_median']}, AUC median {result['auc_median']:.3f}, "
         f"labels {result['label_accuracy']:.3f}, hybrids {result['hybrid_partial_wins']:.3f}, "
         f"ikea {result['ikea_top1']} (strict {result['ikea_top1_strict']}, "
         f"margin median {result['ikea_margin_median']})")

@@ -6,7 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fame.functionality.evaluation import accepted_categories, margin, margin_stats
+from fame.functionality.evaluation import (accepted_categories, ceiling_stats, margin,
+                                           margin_ceiling, margin_stats)
+from fame.functionality.model import CategoryModel
 from fame.functionality.predict import categorise, predict_category, source_names_category
 from fame.functionality.train import ranking_weights
 from fame.vocab import CATEGORIES
@@ -44,6 +46,35 @@ def test_margin_is_own_minus_best_other():
     stats = margin_stats([0.1, 0.2, 0.3, -0.1], "ikea_")
     assert stats == {"ikea_margin_median": 0.15, "ikea_margin_p10": pytest.approx(-0.04)}
     assert margin_stats([]) == {"margin_median": None, "margin_p10": None}
+
+
+def _distributions(category, inside, outside):
+    return CategoryModel(category, [], [], {}, np.zeros((0, 0)), np.zeros(0), np.zeros((0, 2, 3)),
+                         np.sort(np.asarray(inside, float)), np.sort(np.asarray(outside, float)))
+
+
+def test_the_margin_ceiling_is_set_by_the_best_other_categorys_outside_rank():
+    # 2 shapes inside and 8 outside every model: w2 = 0.8
+    models = {"chair": _distributions("chair", [0.9, 0.95], np.linspace(0.1, 0.8, 8)),
+              "stool": _distributions("stool", [0.9, 0.95], np.linspace(0.1, 0.8, 8)),
+              "table": _distributions("table", [0.9, 0.95], np.linspace(0.1, 0.8, 8))}
+    raw = {"chair": 0.97, "stool": 0.75, "table": 0.2}  # stool: below its insiders, above 7 of 8
+    scores = {c: (r, models[c].normalise(r)) for c, r in raw.items()}
+    assert models["stool"].ranks(0.75) == (0.0, 0.875)
+    assert models["stool"].outside_weight == pytest.approx(0.8)
+    assert scores["stool"][1] == pytest.approx(0.7)  # w2 * p2, the least it can give
+    bound, p2 = margin_ceiling(models, scores, "chair")
+    assert p2 == pytest.approx(0.875) and bound == pytest.approx(1 - 0.8 * 0.875)
+    assert scores["chair"][1] == 1.0  # above all its insiders and outsiders: the bound is reached
+    assert margin(scores, "chair") == pytest.approx(bound)
+    raw["chair"] = 0.92  # between its two insiders: p1 = 0.5, at most 0.2 * 0.5 + 0.8 = 0.9
+    scores = {c: (r, models[c].normalise(r)) for c, r in raw.items()}
+    assert margin_ceiling(models, scores, "chair")[0] == pytest.approx(0.9 - 0.7)
+    assert margin(scores, "chair") == pytest.approx(0.9 - 0.7)
+    assert ceiling_stats([(0.4, 0.75), (0.2, 1.0), (0.3, 0.9)]) == {
+        "margin_ceiling_median": 0.3, "best_other_p2_median": 0.9}
+    assert ceiling_stats([], "ikea_") == {"ikea_margin_ceiling_median": None,
+                                          "ikea_best_other_p2_median": None}
 
 
 def test_accepted_categories_name_only_categories():

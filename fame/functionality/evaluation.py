@@ -47,6 +47,45 @@ def margin(scores, category) -> float:
     return scores[category][1] - max(v[1] for c, v in scores.items() if c != category)
 
 
+def margin_ceiling(models, scores, category) -> tuple:
+    """How large a shape's margin could be, given where the best other category ranks it.
+
+    Under the normalisation of seed 4.1.2 the shape's own category gives it at
+    most ``w1 p1 + w2``: above every training shape outside the category
+    (``p2 = 1``), at its rank ``p1`` among the category's own training
+    shapes. That rank is kept as it is: a held-out shape comes from the
+    generator of the training shapes, so under any model its ``p1`` is spread
+    evenly over [0, 1] (median 0.5). The best other category ``d`` gives it at
+    least ``w2 p2``, where ``p2`` is its rank among ``d``'s training shapes
+    outside ``d``, even if ``d``'s model ranked it below all of ``d``'s own
+    shapes. So unless a model of another category ranks the shape lower among
+    its outside shapes, no model raises the margin above
+    ``w1 p1 + w2 - w2(d) p2``.
+
+    Returns
+    -------
+    (float, float)
+        The ceiling, and ``p2`` of the best other category.
+    """
+    own = models[category]
+    p1 = float(own.ranks(scores[category][0])[0])
+    best_own = (1 - own.outside_weight) * p1 + own.outside_weight
+    others = {c: v for c, v in scores.items() if c != category}
+    best = max(sorted(others), key=lambda c: others[c][1])
+    p2 = float(models[best].ranks(others[best][0])[1])
+    return best_own - models[best].outside_weight * p2, p2
+
+
+def ceiling_stats(ceilings, prefix="") -> dict:
+    """Medians of :func:`margin_ceiling` over shapes: ``PREFIXmargin_ceiling_median``
+    and ``PREFIXbest_other_p2_median``."""
+    if not ceilings:
+        return {f"{prefix}margin_ceiling_median": None, f"{prefix}best_other_p2_median": None}
+    bound, p2 = np.asarray(ceilings, float).T
+    return {f"{prefix}margin_ceiling_median": round(float(np.median(bound)), 4),
+            f"{prefix}best_other_p2_median": round(float(np.median(p2)), 4)}
+
+
 def margin_stats(margins, prefix="") -> dict:
     """Median and 10th percentile of margins, keyed ``PREFIXmargin_median`` and ``..._p10``."""
     m = np.asarray(margins, float)
@@ -82,6 +121,7 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
            for c in cats}
     return {"top1": sum(top1(s) == c for c, s in rows) / len(rows),
             **margin_stats([margin(s, c) for c, s in rows]),
+            **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
             "auc": auc, "auc_median": float(np.median(list(auc.values()))),
             "label_accuracy": label_ok / max(label_n, 1), "confusion": confusion,
             "raw_scores": [{"category": c, "scores": {k: v[0] for k, v in s.items()}}
@@ -130,7 +170,7 @@ def accepted_categories(path=None) -> dict:
 def no_ikea() -> dict:
     """The IKEA figures when the real models are absent or not evaluated (all null)."""
     return {"ikea_top1": None, "ikea_top1_strict": None, **margin_stats([], "ikea_"),
-            "ikea_per_category": {}, "ikea": []}
+            **ceiling_stats([], "ikea_"), "ikea_per_category": {}, "ikea": []}
 
 
 def ikea(models, data=None) -> dict:
@@ -153,7 +193,7 @@ def ikea(models, data=None) -> dict:
     if not models_dirs:
         return no_ikea()
     accept = accepted_categories()
-    rows = []
+    rows, ceilings = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for model_dir in models_dirs:
             try:
@@ -169,6 +209,7 @@ def ikea(models, data=None) -> dict:
                          "strict": best == truth[0],
                          "accepted": best == truth[0] or best in accept.get(truth[0], ()),
                          "margin": round(margin(scores, truth[0]), 4)})
+            ceilings.append(margin_ceiling(models, scores, truth[0]))
     if not rows:
         return no_ikea()
     table = {}
@@ -182,6 +223,7 @@ def ikea(models, data=None) -> dict:
     return {"ikea_top1": round(sum(r["accepted"] for r in rows) / len(rows), 4),
             "ikea_top1_strict": round(sum(r["strict"] for r in rows) / len(rows), 4),
             **margin_stats([r["margin"] for r in rows], "ikea_"),
+            **ceiling_stats(ceilings, "ikea_"),
             "ikea_per_category": table, "ikea": rows}
 
 

@@ -197,13 +197,25 @@ class CategoryModel:
         return (self.alpha[: m * nf].reshape(m, nf),
                 self.alpha[m * nf:].reshape(len(self.binary), len(BINARY)))
 
+    def ranks(self, score: float) -> tuple:
+        """``(p1, p2)``: the shares of the training shapes inside and outside the
+        category that score at most ``score`` (seed 4.1.2's two distributions)."""
+        n1, n2 = len(self.inside), len(self.outside)
+        return (np.searchsorted(self.inside, score, side="right") / max(n1, 1),
+                np.searchsorted(self.outside, score, side="right") / max(n2, 1))
+
+    @property
+    def outside_weight(self) -> float:
+        """``w2``: the share of the training shapes that lie outside the category."""
+        n1, n2 = len(self.inside), len(self.outside)
+        return n2 / (n1 + n2) if n1 + n2 else 0.0
+
     def normalise(self, score: float) -> float:
         """Normalised score ``w1 p1 + w2 p2`` (seed 4.1.2)."""
         n1, n2 = len(self.inside), len(self.outside)
         if n1 + n2 == 0:
             return score
-        p1 = np.searchsorted(self.inside, score, side="right") / max(n1, 1)
-        p2 = np.searchsorted(self.outside, score, side="right") / max(n2, 1)
+        p1, p2 = self.ranks(score)
         return float((n1 * p1 + n2 * p2) / (n1 + n2))
 
     def space_occupancy(self, W, points, obstacles=None):
