@@ -181,6 +181,41 @@ def test_a_quarter_turn_about_the_up_axis_changes_no_score(training):
         assert after[category]["raw"] == pytest.approx(result["raw"], abs=1e-4), category
 
 
+def test_functional_spaces_turn_and_mirror_with_the_shape(training):
+    """The space in front of a chair's back lies in front of it however the chair faces."""
+    from fame.functionality.model import CENTRAL, space_frame
+
+    chair = training["models"]["chair"]
+    leaning = chair.patch_types.index("leaning")
+    cloud = sample_points(generate("chair", 1, 0), 1024)
+    props = ShapeProperties.from_cloud(cloud)
+    ev = chair.evaluate(props.features()[1], props.points)
+    centre = ev.W[:, leaning].astype(float) @ cloud.points
+    mid = (cloud.points[:, :2].min(axis=0) + cloud.points[:, :2].max(axis=0)) / 2
+    assert centre[1] - mid[1] > CENTRAL * np.ptp(cloud.points[:, 1]) / 2, "the back is at the rear"
+    assert space_frame(centre, cloud.points, inward=True)[0] == (0, 1)  # depth along y
+    assert space_frame(centre, cloud.points, inward=True)[1][1] == -1  # towards −y, the front
+    # a board just in front of the back, across the whole seat, blocks the leaning space
+    span = cloud.points[:, :2].min(axis=0), cloud.points[:, :2].max(axis=0)
+    rng = np.random.default_rng(0)
+    board = np.c_[rng.uniform(span[0][0], span[1][0], 2000),
+                  np.full(2000, centre[1] - 0.08 * np.linalg.norm(np.ptp(cloud.points, axis=0))),
+                  rng.uniform(cloud.points[:, 2].min(), cloud.points[:, 2].max(), 2000)]
+    turns = {"as built": np.eye(3), "quarter turn": np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]]),
+             "half turn": np.diag([-1.0, -1, 1]), "mirrored": np.diag([1.0, -1, 1])}
+    free, blocked = {}, {}
+    for name, turn in turns.items():
+        points = cloud.points @ turn.T
+        occupancy = chair.space_occupancy(ev.W, points)
+        free[name] = occupancy
+        blocked[name] = chair.space_occupancy(ev.W, points, np.r_[points, board @ turn.T])
+        assert chair.space_free(ev.W, points)[leaning], name
+        assert not chair.space_free(ev.W, points, np.r_[points, board @ turn.T])[leaning], name
+    for name in turns:
+        assert np.allclose(free[name], free["as built"], equal_nan=True), name
+        assert np.allclose(blocked[name], blocked["as built"], equal_nan=True), name
+
+
 def test_nearest_takes_one_training_descriptor_per_group():
     from fame.functionality.bank import nearest
 

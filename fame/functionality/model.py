@@ -25,6 +25,7 @@ import numpy as np
 from .bank import ModelBank
 from .descriptors import BINARY, BINS, DTYPE, Evaluation
 from .properties import NAMES, footprint_axes
+from .scenes import INWARD_SPACES
 
 #: Points sub-sampled for binary descriptors.
 PAIR_SAMPLES = 48
@@ -34,7 +35,71 @@ PATCH_SHARE = 0.5
 #: Least share of points a functional space may hold and still be free.
 SPACE_TOLERANCE = 0.03
 #: Model format version.
-VERSION = 8
+VERSION = 9
+#: A patch whose centre lies within this share of the footprint's half-sides of the
+#: footprint's centre has no inward direction (see :func:`space_frame`).
+CENTRAL = 0.25
+
+
+def space_frame(centre, points, inward: bool) -> tuple:
+    """The horizontal frame in which a functional space is stored.
+
+    A model keeps its functional spaces in a frame of the (partial) shape, not
+    in world axes, so that a quarter turn or a mirror image of a shape about
+    the up axis moves each space with the shape. Frame axis 0 is the *across*
+    axis, 1 the *depth* axis, 2 stays up.
+
+    * The depth axis of a space with a direction of its own (``inward``, such
+      as the torso in front of a chair's back) is the world axis along which
+      the patch's ``centre`` lies farthest off the footprint's centre, in
+      half-sides: the library's chairs face −Y with their backs at the rear, so
+      the space in front of a back lies towards the shape's centre. A patch
+      within :data:`CENTRAL` of the centre along both axes, and every other
+      space (above a seat, below a hook, around a handle), takes the
+      footprint's shorter side as depth
+      (:func:`fame.functionality.properties.footprint_axes`).
+    * Each frame axis points from the patch towards the footprint's centre
+      (positive where the patch lies on the centre).
+
+    Parameters
+    ----------
+    centre : (3,) float
+        The patch's centre.
+    points : (k, 3) float
+        The points the patch was located on.
+    inward : bool
+        Whether the space has a direction of its own.
+
+    Returns
+    -------
+    (tuple of int, tuple of int)
+        The world axes of frame axes 0 and 1, and their signs (±1).
+    """
+    lo, hi = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
+    offset = ((lo + hi) / 2 - np.asarray(centre)[:2]) / np.maximum((hi - lo) / 2, 1e-12)
+    depth = footprint_axes(np.r_[hi - lo, 0.0])[1]
+    if inward and np.abs(offset).max() >= CENTRAL:
+        depth = int(np.argmax(np.abs(offset)))
+    axes = (1 - depth, depth)
+    return axes, tuple(1 if offset[a] >= 0 else -1 for a in axes)
+
+
+def box_to_frame(box, axes, signs) -> np.ndarray:
+    """A box ``(2, 3)`` (lo, hi) relative to a patch centre, from world axes into a frame."""
+    box = np.asarray(box, float)
+    out = box.copy()
+    for k, (axis, sign) in enumerate(zip(axes, signs)):
+        out[:, k] = box[:, axis] if sign > 0 else -box[::-1, axis]
+    return out
+
+
+def box_from_frame(box, axes, signs) -> np.ndarray:
+    """The inverse of :func:`box_to_frame`."""
+    box = np.asarray(box, float)
+    out = box.copy()
+    for k, (axis, sign) in enumerate(zip(axes, signs)):
+        out[:, axis] = box[:, k] if sign > 0 else -box[::-1, k]
+    return out
 
 
 def unary_onehot(features):
@@ -135,7 +200,8 @@ class CategoryModel:
         every binary term (proto-patch pair × property), summing to 1.
     spaces : (m, 2, 3) float
         Median functional space per proto-patch relative to its centroid, in
-        diagonal units (NaN where the interaction has none).
+        diagonal units and in the patch's :func:`space_frame` (NaN where the
+        interaction has none).
     inside, outside : (k,) float
         Sorted scores of the training shapes inside / outside the category.
     label_threshold : float
@@ -242,10 +308,11 @@ class CategoryModel:
         diag = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12)
         out = np.full(len(self.patch_types), np.nan)
         for i in range(len(self.patch_types)):
-            rel = self.spaces[i]
-            if np.isnan(rel).any():
+            if np.isnan(self.spaces[i]).any():
                 continue
             centre = W[:, i].astype(np.float64) @ points
+            frame = space_frame(centre, points, self.patch_types[i] in INWARD_SPACES)
+            rel = box_from_frame(self.spaces[i], *frame)
             lo, hi = centre + rel[0] * diag, centre + rel[1] * diag
             out[i] = ((obstacles >= lo) & (obstacles <= hi)).all(axis=1).sum() / max(len(points), 1)
         return out

@@ -50,6 +50,10 @@ SPACE = {
     "support": ("none", 0.0),
 }
 
+#: Interactions whose space has a direction of its own (towards the shape's centre from
+#: the patch); the others' spaces are centred on their patches horizontally.
+INWARD_SPACES = frozenset(t for t, (direction, _) in SPACE.items() if direction == "front")
+
 
 def contact_weights(kind, points, normals):
     """Unnormalised weights of an interaction on the points of its parts."""

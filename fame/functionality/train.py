@@ -8,10 +8,10 @@ import numpy as np
 
 from ..vocab import LABELS
 from .descriptors import BINARY, BINS
-from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor, pair_onehot,
-                    pair_sample, unary_onehot)
+from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor, box_to_frame,
+                    pair_onehot, pair_sample, space_frame, unary_onehot)
 from .properties import NAMES, ShapeProperties
-from .scenes import dense_weights
+from .scenes import INWARD_SPACES, dense_weights
 
 
 #: Key of the whole shape among an example's patches (the binary context patch).
@@ -70,9 +70,17 @@ def _ratio(ins, types):
 
 
 def _spaces(ins, types):
+    """Per proto-patch, the median of the training shapes' spaces, each in its patch's frame
+    (:func:`fame.functionality.model.space_frame`)."""
     out = np.full((len(types), 2, 3), np.nan)
     for i, t in enumerate(types):
-        boxes = [e.spaces[t] for e in ins if e.spaces.get(t) is not None]
+        boxes = []
+        for e in ins:
+            if e.spaces.get(t) is None:
+                continue
+            centre = e.patches[t] @ e.props.points
+            frame = space_frame(centre, e.props.points, t in INWARD_SPACES)
+            boxes.append(box_to_frame(e.spaces[t], *frame))
         if boxes:
             out[i] = np.median(np.stack(boxes), axis=0)
     return out
