@@ -183,7 +183,7 @@ def test_a_quarter_turn_about_the_up_axis_changes_no_score(training):
 
 def test_functional_spaces_turn_and_mirror_with_the_shape(training):
     """The space in front of a chair's back lies in front of it however the chair faces."""
-    from fame.functionality.model import CENTRAL, space_frame
+    from fame.functionality.model import CENTRAL, footprint, space_frame
 
     chair = training["models"]["chair"]
     leaning = chair.patch_types.index("leaning")
@@ -193,8 +193,8 @@ def test_functional_spaces_turn_and_mirror_with_the_shape(training):
     centre = ev.W[:, leaning].astype(float) @ cloud.points
     mid = (cloud.points[:, :2].min(axis=0) + cloud.points[:, :2].max(axis=0)) / 2
     assert centre[1] - mid[1] > CENTRAL * np.ptp(cloud.points[:, 1]) / 2, "the back is at the rear"
-    assert space_frame(centre, cloud.points, inward=True)[0] == (0, 1)  # depth along y
-    assert space_frame(centre, cloud.points, inward=True)[1][1] == -1  # towards −y, the front
+    assert space_frame(centre, footprint(cloud.points), inward=True)[0] == (0, 1)  # depth along y
+    assert space_frame(centre, footprint(cloud.points), inward=True)[1][1] == -1  # towards −y, the front
     # a board just in front of the back, across the whole seat, blocks the leaning space
     span = cloud.points[:, :2].min(axis=0), cloud.points[:, :2].max(axis=0)
     rng = np.random.default_rng(0)

@@ -41,7 +41,7 @@ VERSION = 9
 CENTRAL = 0.25
 
 
-def space_frame(centre, points, inward: bool) -> tuple:
+def space_frame(centre, footprint, inward: bool) -> tuple:
     """The horizontal frame in which a functional space is stored.
 
     A model keeps its functional spaces in a frame of the (partial) shape, not
@@ -65,8 +65,9 @@ def space_frame(centre, points, inward: bool) -> tuple:
     ----------
     centre : (3,) float
         The patch's centre.
-    points : (k, 3) float
-        The points the patch was located on.
+    footprint : ((2,) float, (2,) float)
+        The horizontal box (lo, hi) of the points the patch was located on
+        (:func:`footprint`).
     inward : bool
         Whether the space has a direction of its own.
 
@@ -75,13 +76,18 @@ def space_frame(centre, points, inward: bool) -> tuple:
     (tuple of int, tuple of int)
         The world axes of frame axes 0 and 1, and their signs (±1).
     """
-    lo, hi = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
+    lo, hi = footprint
     offset = ((lo + hi) / 2 - np.asarray(centre)[:2]) / np.maximum((hi - lo) / 2, 1e-12)
     depth = footprint_axes(np.r_[hi - lo, 0.0])[1]
     if inward and np.abs(offset).max() >= CENTRAL:
         depth = int(np.argmax(np.abs(offset)))
     axes = (1 - depth, depth)
     return axes, tuple(1 if offset[a] >= 0 else -1 for a in axes)
+
+
+def footprint(points) -> tuple:
+    """The horizontal bounding box ``(lo, hi)`` of ``points``, as :func:`space_frame` takes it."""
+    return points[:, :2].min(axis=0), points[:, :2].max(axis=0)
 
 
 def box_to_frame(box, axes, signs) -> np.ndarray:
@@ -94,12 +100,9 @@ def box_to_frame(box, axes, signs) -> np.ndarray:
 
 
 def box_from_frame(box, axes, signs) -> np.ndarray:
-    """The inverse of :func:`box_to_frame`."""
-    box = np.asarray(box, float)
-    out = box.copy()
-    for k, (axis, sign) in enumerate(zip(axes, signs)):
-        out[:, axis] = box[:, k] if sign > 0 else -box[::-1, k]
-    return out
+    """The inverse of :func:`box_to_frame`: the same mapping with the inverse signed axes."""
+    inverse = {axis: (k, sign) for k, (axis, sign) in enumerate(zip(axes, signs))}
+    return box_to_frame(box, *zip(*(inverse[k] for k in range(len(axes)))))
 
 
 def unary_onehot(features):
@@ -306,12 +309,13 @@ class CategoryModel:
         """
         obstacles = points if obstacles is None else obstacles
         diag = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12)
+        box = footprint(points)
         out = np.full(len(self.patch_types), np.nan)
         for i in range(len(self.patch_types)):
             if np.isnan(self.spaces[i]).any():
                 continue
             centre = W[:, i].astype(np.float64) @ points
-            frame = space_frame(centre, points, self.patch_types[i] in INWARD_SPACES)
+            frame = space_frame(centre, box, self.patch_types[i] in INWARD_SPACES)
             rel = box_from_frame(self.spaces[i], *frame)
             lo, hi = centre + rel[0] * diag, centre + rel[1] * diag
             out[i] = ((obstacles >= lo) & (obstacles <= hi)).all(axis=1).sum() / max(len(points), 1)

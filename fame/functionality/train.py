@@ -9,7 +9,7 @@ import numpy as np
 from ..vocab import LABELS
 from .descriptors import BINARY, BINS
 from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor, box_to_frame,
-                    pair_onehot, pair_sample, space_frame, unary_onehot)
+                    footprint, pair_onehot, pair_sample, space_frame, unary_onehot)
 from .properties import NAMES, ShapeProperties
 from .scenes import INWARD_SPACES, dense_weights
 
@@ -74,13 +74,10 @@ def _spaces(ins, types):
     (:func:`fame.functionality.model.space_frame`)."""
     out = np.full((len(types), 2, 3), np.nan)
     for i, t in enumerate(types):
-        boxes = []
-        for e in ins:
-            if e.spaces.get(t) is None:
-                continue
-            centre = e.patches[t] @ e.props.points
-            frame = space_frame(centre, e.props.points, t in INWARD_SPACES)
-            boxes.append(box_to_frame(e.spaces[t], *frame))
+        boxes = [box_to_frame(e.spaces[t], *space_frame(e.patches[t] @ e.props.points,
+                                                        footprint(e.props.points),
+                                                        t in INWARD_SPACES))
+                 for e in ins if e.spaces.get(t) is not None]
         if boxes:
             out[i] = np.median(np.stack(boxes), axis=0)
     return out
