@@ -18,7 +18,9 @@ def job(smk, log):
         f"p10 {result['margin_p10']}, ceiling {result['margin_ceiling_median']}, AUC median {result['auc_median']:.3f}, "
         f"labels {result['label_accuracy']:.3f}, hybrids {result['hybrid_partial_wins']:.3f}, "
         f"ikea {result['ikea_top1']} (strict {result['ikea_top1_strict']}, "
-        f"margin median {result['ikea_margin_median']})")
+        f"margin median {result['ikea_margin_median']}); under the thesis's weights top1 "
+        f"{result['thesis_top1']:.3f}, margin median {result['thesis_margin_median']}, "
+        f"ikea {result['ikea_thesis_top1']} (strict {result['ikea_thesis_top1_strict']})")
 
 
 run(snakemake, job)  # noqa: F821

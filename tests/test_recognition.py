@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from fame.functionality.evaluation import (accepted_categories, ceiling_stats, margin,
-                                           margin_ceiling, margin_stats)
-from fame.functionality.model import CategoryModel
+                                           margin_ceiling, margin_stats, renormalised,
+                                           thesis_stats, top1)
+from fame.functionality.model import RECOGNITION_INSIDE_WEIGHT, CategoryModel
 from fame.functionality.predict import categorise, predict_category, source_names_category
 from fame.functionality.train import ranking_weights
 from fame.vocab import CATEGORIES
@@ -53,28 +54,62 @@ def _distributions(category, inside, outside):
                          np.sort(np.asarray(inside, float)), np.sort(np.asarray(outside, float)))
 
 
+def _three_models():
+    # 2 shapes inside and 8 outside every model: the thesis's w2 = 0.8
+    return {c: _distributions(c, [0.9, 0.95], np.linspace(0.1, 0.8, 8))
+            for c in ("chair", "stool", "table")}
+
+
 def test_the_margin_ceiling_is_set_by_the_best_other_categorys_outside_rank():
-    # 2 shapes inside and 8 outside every model: w2 = 0.8
-    models = {"chair": _distributions("chair", [0.9, 0.95], np.linspace(0.1, 0.8, 8)),
-              "stool": _distributions("stool", [0.9, 0.95], np.linspace(0.1, 0.8, 8)),
-              "table": _distributions("table", [0.9, 0.95], np.linspace(0.1, 0.8, 8))}
+    models = _three_models()
     raw = {"chair": 0.97, "stool": 0.75, "table": 0.2}  # stool: below its insiders, above 7 of 8
-    scores = {c: (r, models[c].normalise(r)) for c, r in raw.items()}
+    scores = renormalised(models, raw, None)
     assert models["stool"].ranks(0.75) == (0.0, 0.875)
     assert models["stool"].outside_weight == pytest.approx(0.8)
     assert scores["stool"][1] == pytest.approx(0.7)  # w2 * p2, the least it can give
-    bound, p2 = margin_ceiling(models, scores, "chair")
+    bound, p2 = margin_ceiling(models, scores, "chair", None)
     assert p2 == pytest.approx(0.875) and bound == pytest.approx(1 - 0.8 * 0.875)
     assert scores["chair"][1] == 1.0  # above all its insiders and outsiders: the bound is reached
     assert margin(scores, "chair") == pytest.approx(bound)
     raw["chair"] = 0.92  # between its two insiders: p1 = 0.5, at most 0.2 * 0.5 + 0.8 = 0.9
-    scores = {c: (r, models[c].normalise(r)) for c, r in raw.items()}
-    assert margin_ceiling(models, scores, "chair")[0] == pytest.approx(0.9 - 0.7)
+    scores = renormalised(models, raw, None)
+    assert margin_ceiling(models, scores, "chair", None)[0] == pytest.approx(0.9 - 0.7)
     assert margin(scores, "chair") == pytest.approx(0.9 - 0.7)
+    # recognition's equal weights: chair 0.5 * 0.5 + 0.5 * 1, stool 0.5 * 0.875
+    scores = renormalised(models, raw, RECOGNITION_INSIDE_WEIGHT)
+    assert scores["chair"][1] == pytest.approx(0.75) and scores["stool"][1] == pytest.approx(0.4375)
+    assert margin_ceiling(models, scores, "chair")[0] == pytest.approx(0.75 - 0.4375)
+    assert margin(scores, "chair") == pytest.approx(0.3125)
     assert ceiling_stats([(0.4, 0.75), (0.2, 1.0), (0.3, 0.9)]) == {
         "margin_ceiling_median": 0.3, "best_other_p2_median": 0.9}
     assert ceiling_stats([], "ikea_") == {"ikea_margin_ceiling_median": None,
                                           "ikea_best_other_p2_median": None}
+
+
+def test_recognition_weighs_how_a_shape_ranks_among_a_categorys_own_shapes():
+    models = _three_models()
+    models["chair"] = _distributions("chair", [0.9, 0.95], [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.94, 0.96])
+    assert models["chair"].weights() == pytest.approx((0.2, 0.8))
+    assert models["chair"].weights(0.5) == (0.5, 0.5)
+    # chair: typical of its own shapes (p1 = 0.5), above 6 of 8 outsiders; stool: below
+    # every one of its own shapes, above all its outsiders
+    raw = {"chair": 0.92, "stool": 0.85, "table": 0.2}
+    thesis = renormalised(models, raw, None)
+    assert thesis["chair"][1] == pytest.approx(0.2 * 0.5 + 0.8 * 0.75)
+    assert thesis["stool"][1] == pytest.approx(0.8)
+    assert top1(thesis) == "stool"
+    recognition = renormalised(models, raw)
+    assert recognition == renormalised(models, thesis, RECOGNITION_INSIDE_WEIGHT)
+    assert recognition["chair"][1] == pytest.approx(0.625) and recognition["stool"][1] == 0.5
+    assert top1(recognition) == "chair"
+    stats = thesis_stats(models, [("chair", recognition)])
+    assert stats["thesis_top1"] == 0.0 and stats["thesis_margin_median"] == pytest.approx(-0.1)
+    empty = thesis_stats(models, [], "ikea_", accept={})
+    assert set(empty) == {"ikea_thesis_top1", "ikea_thesis_top1_strict", "ikea_thesis_margin_median",
+                          "ikea_thesis_margin_p10", "ikea_thesis_margin_ceiling_median",
+                          "ikea_thesis_best_other_p2_median"} and set(empty.values()) == {None}
+    lone = _distributions("chair", [0.9, 0.95], [])  # nothing outside: p1 alone
+    assert lone.weights(0.5) == (1.0, 0.0) and lone.normalise(0.92, 0.5) == 0.5
 
 
 def test_accepted_categories_name_only_categories():

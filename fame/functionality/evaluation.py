@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..vocab import CATEGORIES
+from .model import RECOGNITION_INSIDE_WEIGHT
 from .properties import ShapeProperties
 from .scoring import label_parts
 
@@ -27,14 +28,22 @@ def roc_auc(positive, negative) -> float:
     return float(greater + ties / 2)
 
 
-def all_scores(models, props, parts=None):
-    """Raw and normalised scores of every model, ``{category: (raw, normalised)}``."""
+def all_scores(models, props, parts=None, inside_weight=RECOGNITION_INSIDE_WEIGHT):
+    """Raw and normalised scores of every model, ``{category: (raw, normalised)}``.
+
+    ``inside_weight`` is ``w1`` of :meth:`~fame.functionality.model.CategoryModel.normalise`:
+    by default recognition's (:data:`~fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`),
+    ``None`` for the thesis's shares.
+    """
     mask, feats = props.features(parts)
-    out = {}
-    for c, m in models.items():
-        raw = m.evaluate(feats, props.points[mask]).score
-        out[c] = (raw, m.normalise(raw))
-    return out
+    raw = {c: m.evaluate(feats, props.points[mask]).score for c, m in models.items()}
+    return renormalised(models, raw, inside_weight)
+
+
+def renormalised(models, scores, inside_weight=RECOGNITION_INSIDE_WEIGHT) -> dict:
+    """``{category: (raw, normalised)}`` from raw scores (or from such pairs) under other weights."""
+    raw = {c: v[0] if isinstance(v, tuple) else v for c, v in scores.items()}
+    return {c: (r, models[c].normalise(r, inside_weight)) for c, r in raw.items()}
 
 
 def top1(scores) -> str:
@@ -47,10 +56,12 @@ def margin(scores, category) -> float:
     return scores[category][1] - max(v[1] for c, v in scores.items() if c != category)
 
 
-def margin_ceiling(models, scores, category) -> tuple:
+def margin_ceiling(models, scores, category, inside_weight=RECOGNITION_INSIDE_WEIGHT) -> tuple:
     """How large a shape's margin could be, given where the best other category ranks it.
 
-    Under the normalisation of seed 4.1.2 the shape's own category gives it at
+    Under the normalisation ``w1 p1 + w2 p2`` (seed 4.1.2; ``inside_weight`` is
+    ``w1``, ``None`` for the thesis's shares, and the normalised scores are
+    recomputed from the raw ones under it) the shape's own category gives it at
     most ``w1 p1 + w2``: above every training shape outside the category
     (``p2 = 1``), at its rank ``p1`` among the category's own training
     shapes. That rank is kept as it is: a held-out shape comes from the
@@ -67,13 +78,14 @@ def margin_ceiling(models, scores, category) -> tuple:
     (float, float)
         The ceiling, and ``p2`` of the best other category.
     """
+    scores = renormalised(models, scores, inside_weight)
     own = models[category]
+    w1, w2 = own.weights(inside_weight)
     p1 = float(own.ranks(scores[category][0])[0])
-    best_own = (1 - own.outside_weight) * p1 + own.outside_weight
     others = {c: v for c, v in scores.items() if c != category}
-    best = max(sorted(others), key=lambda c: others[c][1])
+    best = top1(others)
     p2 = float(models[best].ranks(others[best][0])[1])
-    return best_own - models[best].outside_weight * p2, p2
+    return w1 * p1 + w2 - models[best].weights(inside_weight)[1] * p2, p2
 
 
 def ceiling_stats(ceilings, prefix="") -> dict:
@@ -93,6 +105,93 @@ def margin_stats(margins, prefix="") -> dict:
         return {f"{prefix}margin_median": None, f"{prefix}margin_p10": None}
     return {f"{prefix}margin_median": round(float(np.median(m)), 4),
             f"{prefix}margin_p10": round(float(np.percentile(m, 10)), 4)}
+
+
+def thesis_stats(models, rows, prefix="", accept=None) -> dict:
+    """Top-1, margins and the margin ceiling of the same shapes under the thesis's weights.
+
+    Recognition weighs the two training distributions alike
+    (:data:`~fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`); these are the
+    figures under seed 4.1.2's shares, for comparison.
+
+    Parameters
+    ----------
+    rows : list of (str, dict)
+        Each shape's true category and its :func:`all_scores`.
+    accept : dict, optional
+        Neighbouring categories also accepted (:func:`accepted_categories`):
+        ``PREFIXthesis_top1`` then counts them and ``PREFIXthesis_top1_strict``
+        does not.
+
+    Returns
+    -------
+    dict
+        ``PREFIXthesis_top1`` (and ``..._strict``), ``PREFIXthesis_margin_median``,
+        ``..._p10``, ``PREFIXthesis_margin_ceiling_median`` and
+        ``PREFIXthesis_best_other_p2_median``.
+    """
+    if not rows:
+        top = {f"{prefix}thesis_top1": None}
+        if accept is not None:
+            top[f"{prefix}thesis_top1_strict"] = None
+        return {**top, **margin_stats([], f"{prefix}thesis_"),
+                **ceiling_stats([], f"{prefix}thesis_")}
+    thesis = [(c, renormalised(models, s, None)) for c, s in rows]
+    best = [(c, top1(s)) for c, s in thesis]
+    out = {f"{prefix}thesis_top1": round(float(np.mean([b == c for c, b in best])), 4)}
+    if accept is not None:
+        out[f"{prefix}thesis_top1_strict"] = out[f"{prefix}thesis_top1"]
+        out[f"{prefix}thesis_top1"] = round(float(np.mean(
+            [b == c or b in accept.get(c, ()) for c, b in best])), 4)
+    return {**out, **margin_stats([margin(s, c) for c, s in thesis], f"{prefix}thesis_"),
+            **ceiling_stats([margin_ceiling(models, s, c, None) for c, s in thesis],
+                            f"{prefix}thesis_")}
+
+
+#: ``w1`` values :func:`weight_cross_validation` chooses from (``None``: the thesis's shares).
+WEIGHT_GRID = (RECOGNITION_INSIDE_WEIGHT, None, 0.25, 0.4, 0.6, 0.75)
+
+
+def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> dict:
+    """Top-1 on each fold's shapes of the ``w1`` that does best on the other folds.
+
+    The recognition weight is fixed (:data:`~fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`),
+    not fitted; this measures what fitting it to these shapes instead would
+    give on shapes the fit did not see, so the figures under the fixed weight
+    can be read against it. Shapes go to folds by their order (``i % folds``);
+    ties go to the earlier weight of :data:`WEIGHT_GRID`.
+
+    Parameters
+    ----------
+    rows : list of (str, dict)
+        Each shape's true category and its :func:`all_scores`.
+    accept : dict
+        Neighbouring categories also accepted (:func:`accepted_categories`).
+
+    Returns
+    -------
+    dict
+        ``PREFIXtop1_cv``, ``PREFIXtop1_strict_cv`` (accepted and strict top-1
+        of the held-out folds together) and ``PREFIXcv_weights`` (the weight
+        chosen per fold, ``null`` for the shares).
+    """
+    if len(rows) < folds:
+        return {f"{prefix}top1_cv": None, f"{prefix}top1_strict_cv": None,
+                f"{prefix}cv_weights": []}
+    right = {}  # w -> per shape (strict, accepted)
+    for w in WEIGHT_GRID:
+        best = [(c, top1(renormalised(models, s, w))) for c, s in rows]
+        right[w] = np.array([(b == c, b == c or b in accept.get(c, ())) for c, b in best])
+    fold = np.arange(len(rows)) % folds
+    hits, chosen = np.zeros((len(rows), 2), bool), []
+    for k in range(folds):
+        w = max(WEIGHT_GRID, key=lambda w: (right[w][fold != k, 1].sum(),
+                                            -WEIGHT_GRID.index(w)))
+        hits[fold == k] = right[w][fold == k]
+        chosen.append(w)
+    return {f"{prefix}top1_cv": round(float(hits[:, 1].mean()), 4),
+            f"{prefix}top1_strict_cv": round(float(hits[:, 0].mean()), 4),
+            f"{prefix}cv_weights": chosen}
 
 
 def heldout(models, seed=1, count=10, log=None) -> dict:
@@ -122,7 +221,7 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
     return {"top1": sum(top1(s) == c for c, s in rows) / len(rows),
             **margin_stats([margin(s, c) for c, s in rows]),
             **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
-            "auc": auc, "auc_median": float(np.median(list(auc.values()))),
+            **thesis_stats(models, rows), "auc": auc, "auc_median": float(np.median(list(auc.values()))),
             "label_accuracy": label_ok / max(label_n, 1), "confusion": confusion,
             "raw_scores": [{"category": c, "scores": {k: v[0] for k, v in s.items()}}
                            for c, s in rows]}
@@ -170,7 +269,9 @@ def accepted_categories(path=None) -> dict:
 def no_ikea() -> dict:
     """The IKEA figures when the real models are absent or not evaluated (all null)."""
     return {"ikea_top1": None, "ikea_top1_strict": None, **margin_stats([], "ikea_"),
-            **ceiling_stats([], "ikea_"), "ikea_per_category": {}, "ikea": []}
+            **ceiling_stats([], "ikea_"), **thesis_stats({}, [], "ikea_", {}),
+            **weight_cross_validation({}, [], {}),
+            "ikea_per_category": {}, "ikea": []}
 
 
 def ikea(models, data=None) -> dict:
@@ -193,7 +294,7 @@ def ikea(models, data=None) -> dict:
     if not models_dirs:
         return no_ikea()
     accept = accepted_categories()
-    rows, ceilings = [], []
+    rows, ceilings, scored = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         for model_dir in models_dirs:
             try:
@@ -208,8 +309,10 @@ def ikea(models, data=None) -> dict:
             rows.append({"model": model_dir.name, "category": truth[0], "predicted": best,
                          "strict": best == truth[0],
                          "accepted": best == truth[0] or best in accept.get(truth[0], ()),
-                         "margin": round(margin(scores, truth[0]), 4)})
+                         "margin": round(margin(scores, truth[0]), 4),
+                         "raw_scores": {c: round(float(v[0]), 6) for c, v in scores.items()}})
             ceilings.append(margin_ceiling(models, scores, truth[0]))
+            scored.append((truth[0], scores))
     if not rows:
         return no_ikea()
     table = {}
@@ -223,7 +326,8 @@ def ikea(models, data=None) -> dict:
     return {"ikea_top1": round(sum(r["accepted"] for r in rows) / len(rows), 4),
             "ikea_top1_strict": round(sum(r["strict"] for r in rows) / len(rows), 4),
             **margin_stats([r["margin"] for r in rows], "ikea_"),
-            **ceiling_stats(ceilings, "ikea_"),
+            **ceiling_stats(ceilings, "ikea_"), **thesis_stats(models, scored, "ikea_", accept),
+            **weight_cross_validation(models, scored, accept),
             "ikea_per_category": table, "ikea": rows}
 
 

@@ -34,6 +34,10 @@ PAIR_SAMPLES = 48
 PATCH_SHARE = 0.5
 #: Least share of points a functional space may hold and still be free.
 SPACE_TOLERANCE = 0.03
+#: ``w1`` of the normalisation that names a shape's category (top-1, margins, the
+#: category predicted on import): the two training distributions count alike.
+#: Partial matching keeps the thesis's shares (see :meth:`CategoryModel.normalise`).
+RECOGNITION_INSIDE_WEIGHT = 0.5
 #: Model format version.
 VERSION = 9
 #: A patch whose centre lies within this share of the footprint's half-sides of the
@@ -279,13 +283,38 @@ class CategoryModel:
         n1, n2 = len(self.inside), len(self.outside)
         return n2 / (n1 + n2) if n1 + n2 else 0.0
 
-    def normalise(self, score: float) -> float:
-        """Normalised score ``w1 p1 + w2 p2`` (seed 4.1.2)."""
+    def weights(self, inside_weight=None) -> tuple:
+        """``(w1, w2)`` of the normalisation.
+
+        Parameters
+        ----------
+        inside_weight : float, optional
+            ``w1``; ``None`` takes the share of the training shapes inside the
+            category (seed 4.1.2). ``w2 = 1 - w1``. A distribution without
+            shapes gets no weight.
+        """
+        n1, n2 = len(self.inside), len(self.outside)
+        w1 = 1 - self.outside_weight if inside_weight is None else float(inside_weight)
+        if n1 == 0 or n2 == 0:
+            w1 = float(n1 > 0)
+        return w1, 1 - w1
+
+    def normalise(self, score: float, inside_weight=None) -> float:
+        """Normalised score ``w1 p1 + w2 p2`` (seed 4.1.2).
+
+        With the default weights (the shares of the training shapes inside and
+        outside) this is the thesis's score that partial matching compares
+        with ``THETA``; category recognition weighs the two equally
+        (:data:`RECOGNITION_INSIDE_WEIGHT`).
+        """
         n1, n2 = len(self.inside), len(self.outside)
         if n1 + n2 == 0:
             return score
         p1, p2 = self.ranks(score)
-        return float((n1 * p1 + n2 * p2) / (n1 + n2))
+        if inside_weight is None:
+            return float((n1 * p1 + n2 * p2) / (n1 + n2))
+        w1, w2 = self.weights(inside_weight)
+        return float(w1 * p1 + w2 * p2)
 
     def space_occupancy(self, W, points, obstacles=None):
         """Per proto-patch, the share of points inside its functional space.

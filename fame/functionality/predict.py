@@ -2,7 +2,8 @@
 
 An imported shape whose source names no category (no ``category`` argument,
 no manifest word that ``data/category_map.yaml`` maps) takes the category with
-the highest normalised score (top-1). The shape records the guess in
+the highest normalised score (top-1), under recognition's weights
+(:data:`fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`). The shape records the guess in
 ``meta["category_prediction"]``: ``source: "predicted"``, the category, the
 margin to the runner-up and every category's normalised score, so a user can
 see how sure it is and override it with ``category`` in the config.
