@@ -464,6 +464,35 @@ def test_label_parts_of_held_out_chairs(training, held_out_chairs):
         assert all(len(g) == 1 for g in groups.values())
 
 
+def test_each_proto_patch_learns_its_own_label_threshold():
+    """Storage spread over a floor and two walls needs a low share; a handle's grasping
+    patch that leaks onto a leg needs a high one: no one threshold labels both right."""
+    from types import SimpleNamespace
+
+    from fame.functionality.scoring import labels_from_weights
+    from fame.functionality.train import _label_accuracy, _label_thresholds
+    from fame.shape import Part
+
+    parts = [Part(0, "bottom", "storage"), Part(1, "wall", "storage", symmetry="walls"),
+             Part(2, "wall", "storage", symmetry="walls"), Part(3, "handle", "grasping"),
+             Part(4, "leg", None)]
+    point_part = np.repeat(np.arange(5), 10)
+    per_part = np.array([[0.6, 0.0], [0.075, 0.0], [0.075, 0.0], [0.0, 0.8], [0.0, 0.4]])
+    W = np.repeat(per_part / 10, 10, axis=0)  # (50, 2): each part's sum as in per_part
+    model = CategoryModel("cabinet", ["storage", "grasping"], [], {}, np.zeros((0, 0)),
+                          np.zeros(0), np.zeros((2, 2, 3)))
+    pairs = [(SimpleNamespace(props=SimpleNamespace(part=point_part), parts=parts),
+              SimpleNamespace(W=W))]
+    truth = {p.id: p.label for p in parts}
+    best_single = max(_label_accuracy(model, pairs, t) for t in np.arange(0.1, 0.95, 0.1))
+    assert best_single == pytest.approx(0.8)  # the two walls or the leg go wrong
+    thresholds = _label_thresholds(model, pairs)
+    assert thresholds[0] <= 0.25 < 0.5 < thresholds[1]
+    assert labels_from_weights(model, W, point_part, parts, thresholds)[0] == truth
+    model.label_threshold = thresholds  # the model's own thresholds are the default
+    assert labels_from_weights(model, W, point_part, parts)[0] == truth
+
+
 # ----------------------------------------------------------------------- CLI
 def test_cli_score(saved, capsys):
     shape = saved["shape"]

@@ -195,11 +195,15 @@ def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> di
 
 
 def heldout(models, seed=1, count=10, log=None) -> dict:
-    """Top-1, per-category AUC, label accuracy and the confusion on held-out shapes."""
+    """Top-1, per-category AUC, label accuracy and the confusion on held-out shapes.
+
+    ``label_errors`` counts the wrongly labelled parts by category, part name,
+    true and predicted label, the most common first.
+    """
     from ..library import generate
 
     cats = [c for c in CATEGORIES if c in models]
-    rows, label_ok, label_n = [], 0, 0
+    rows, label_ok, label_n, errors = [], 0, 0, {}
     for c in cats:
         for i in range(count):
             shape = generate(c, seed, i)
@@ -210,6 +214,9 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
                 truth = p.label if p.label in models[c].patch_types else None
                 label_ok += labels[p.id] == truth
                 label_n += 1
+                if labels[p.id] != truth:
+                    key = (c, p.name, truth, labels[p.id])
+                    errors[key] = errors.get(key, 0) + 1
             rows.append((c, scores))
         if log:
             log(f"held-out {c}: {sum(top1(s) == c for k, s in rows if k == c)}/{count} top-1")
@@ -222,7 +229,11 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
             **margin_stats([margin(s, c) for c, s in rows]),
             **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
             **thesis_stats(models, rows), "auc": auc, "auc_median": float(np.median(list(auc.values()))),
-            "label_accuracy": label_ok / max(label_n, 1), "confusion": confusion,
+            "label_accuracy": label_ok / max(label_n, 1), "label_parts": label_n,
+            "label_errors": [{"category": c, "part": n, "truth": t, "predicted": q, "count": k}
+                             for (c, n, t, q), k in sorted(errors.items(),
+                                                           key=lambda e: (-e[1], str(e[0])))],
+            "confusion": confusion,
             "raw_scores": [{"category": c, "scores": {k: v[0] for k, v in s.items()}}
                            for c, s in rows]}
 

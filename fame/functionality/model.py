@@ -39,7 +39,7 @@ SPACE_TOLERANCE = 0.03
 #: Partial matching keeps the thesis's shares (see :meth:`CategoryModel.normalise`).
 RECOGNITION_INSIDE_WEIGHT = 0.5
 #: Model format version.
-VERSION = 9
+VERSION = 10
 #: A patch whose centre lies within this share of the footprint's half-sides of the
 #: footprint's centre has no inward direction (see :func:`space_frame`).
 CENTRAL = 0.25
@@ -211,9 +211,10 @@ class CategoryModel:
         interaction has none).
     inside, outside : (k,) float
         Sorted scores of the training shapes inside / outside the category.
-    label_threshold : float
-        Share of a patch's largest part sum that labels a part (chosen on the
-        training shapes; the thesis's 0.5 by default).
+    label_threshold : float or (m,) float
+        Per proto-patch, the share of its largest part sum that labels a part
+        (chosen on the training shapes; one value for all, the thesis's 0.5, by
+        default).
     space_tolerance : (m,) float
         Per proto-patch, the share of points its functional space may hold and
         still count as free (learned from the category's training shapes, see
@@ -229,7 +230,7 @@ class CategoryModel:
     spaces: np.ndarray
     inside: np.ndarray = field(default_factory=lambda: np.zeros(0))
     outside: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    label_threshold: float = 0.5
+    label_threshold: float | np.ndarray = 0.5
     space_tolerance: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     # ----------------------------------------------------------------- scoring
@@ -415,4 +416,4 @@ def load_model(path) -> CategoryModel:
     return CategoryModel(str(data["category"]), [str(t) for t in data["patch_types"]],
                          [data[f"unary_{i}"] for i in range(m)], binary, data["ratio"],
                          data["alpha"], data["spaces"], data["inside"], data["outside"],
-                         float(data["label_threshold"]), data["space_tolerance"])
+                         np.asarray(data["label_threshold"], float), data["space_tolerance"])

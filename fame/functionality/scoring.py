@@ -120,8 +120,9 @@ def labels_from_weights(model, W, point_part, parts, threshold=None):
     Symmetric parts form one unit (their weight sums are added), as the thesis
     keeps them together. A unit takes the type of the patch with the largest
     weight sum on it if that sum is at least :data:`LABEL_MINIMUM` and at least
-    ``threshold`` (default: the model's, learned on its training shapes; the
-    thesis uses 0.5) of that patch's largest unit sum; else it stays unlabeled.
+    ``threshold`` (one value, or one per proto-patch; default: the model's,
+    learned per proto-patch on its training shapes; the thesis uses 0.5) of
+    that patch's largest unit sum; else it stays unlabeled.
 
     Returns
     -------
@@ -133,13 +134,14 @@ def labels_from_weights(model, W, point_part, parts, threshold=None):
     threshold = model.label_threshold if threshold is None else threshold
     part_ids = [p.id for p in parts]
     sums = patch_part_sums(W, part_ids, point_part)
+    threshold = np.broadcast_to(np.asarray(threshold, float), (len(sums),))
     units = label_units(parts)
     unit_sums = np.array([[sum(s[p] for p in unit) for s in sums] for unit in units])
     tops = unit_sums.max(axis=0) if len(units) else np.zeros(len(sums))
     labels, weights = {}, {}
     for unit, per in zip(units, unit_sums):
         best = int(np.argmax(per))
-        ok = per[best] >= LABEL_MINIMUM and per[best] >= threshold * tops[best]
+        ok = per[best] >= LABEL_MINIMUM and per[best] >= threshold[best] * tops[best]
         for p in unit:
             labels[int(p)] = model.patch_types[best] if ok else None
             weights[int(p)] = {t: s[p] for t, s in zip(model.patch_types, sums)}

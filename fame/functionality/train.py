@@ -152,27 +152,55 @@ RELEVANCE_METHODS = ("fisher", "ranking")
 RELEVANCE_ROUNDS = 1
 
 
-#: Label thresholds tried on the training shapes.
+#: Label thresholds tried on the training shapes for the whole category.
 LABEL_THRESHOLDS = (0.3, 0.4, 0.5, 0.6, 0.7)
 
+#: Thresholds tried per proto-patch, starting from the category's.
+PATCH_LABEL_THRESHOLDS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
 
-def _label_threshold(model, pairs) -> float:
-    """The label threshold that labels the category's training shapes best.
+#: Rounds of choosing each proto-patch's threshold with the others fixed.
+LABEL_ROUNDS = 3
 
-    Ties go to the value closest to the thesis's 0.5.
-    """
+
+def _label_accuracy(model, pairs, threshold) -> float:
+    """Share of the parts of ``pairs`` (example, evaluation) labelled right under ``threshold``."""
     from .scoring import labels_from_weights
 
-    def accuracy(t):
-        ok = n = 0
-        for e, ev in pairs:
-            labels, _ = labels_from_weights(model, ev.W, e.props.part, e.parts, t)
-            for p in e.parts:
-                ok += labels[p.id] == (p.label if p.label in model.patch_types else None)
-                n += 1
-        return ok / max(n, 1)
+    ok = n = 0
+    for e, ev in pairs:
+        labels, _ = labels_from_weights(model, ev.W, e.props.part, e.parts, threshold)
+        for p in e.parts:
+            ok += labels[p.id] == (p.label if p.label in model.patch_types else None)
+            n += 1
+    return ok / max(n, 1)
 
-    return max(LABEL_THRESHOLDS, key=lambda t: (accuracy(t), -abs(t - 0.5)))
+
+def _label_thresholds(model, pairs) -> np.ndarray:
+    """Per proto-patch, the label threshold that labels the category's training shapes best.
+
+    First one threshold for all the category's proto-patches from
+    :data:`LABEL_THRESHOLDS` (ties to the thesis's 0.5); then, for
+    :data:`LABEL_ROUNDS` rounds, each proto-patch's from
+    :data:`PATCH_LABEL_THRESHOLDS` with the others fixed (ties keep the
+    current value, then the closer one). A patch that spans several parts,
+    such as the storage of a basket's floor and walls, needs a lower share than
+    one that lies on a single part.
+
+    Returns
+    -------
+    (m,) float
+    """
+    m = len(model.patch_types)
+    start = max(LABEL_THRESHOLDS,
+                key=lambda t: (_label_accuracy(model, pairs, t), -abs(t - 0.5)))
+    thr = np.full(m, float(start))
+    for _ in range(LABEL_ROUNDS):
+        for j in range(m):
+            def trial(t, j=j):
+                return np.r_[thr[:j], t, thr[j + 1:]]
+            thr[j] = max(PATCH_LABEL_THRESHOLDS,
+                         key=lambda t: (_label_accuracy(model, pairs, trial(t)), -abs(t - thr[j])))
+    return thr
 
 
 #: The space tolerance is this factor times the 95th percentile of the
@@ -255,12 +283,12 @@ def train_category(category, examples, log=None, relevance=None) -> CategoryMode
     scores = np.array([v.score for v in evals])
     model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
     own = [(e, v) for e, v, k in zip(examples, evals, inside) if k]
-    model.label_threshold = _label_threshold(model, own)
+    model.label_threshold = _label_thresholds(model, own)
     model.space_tolerance = space_tolerances(model, own)
     if log:
         log(f"{category}: {len(ins)} shapes, proto-patches {types}, "
             f"inside median {np.median(model.inside):.3f}, outside median "
-            f"{np.median(model.outside):.3f}, label threshold {model.label_threshold}, "
+            f"{np.median(model.outside):.3f}, label thresholds {model.label_threshold.tolist()}, "
             f"space tolerance {model.space_tolerance.tolist()}")
     return model
 
@@ -303,7 +331,8 @@ def model_summary(model) -> dict:
         "proto_patches": model.patch_types,
         "training_patches": [int(len(u)) for u in model.unary],
         "alpha": dict(zip(names, np.round(model.alpha, 5).tolist())),
-        "label_threshold": model.label_threshold,
+        "label_threshold": dict(zip(model.patch_types,
+                                    np.asarray(model.label_threshold, float).tolist())),
         "space_tolerance": dict(zip(model.patch_types, np.round(model.space_tolerance, 4).tolist())),
         "inside_scores": np.round(model.inside, 5).tolist(),
         "outside_scores": np.round(model.outside, 5).tolist(),
