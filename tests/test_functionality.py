@@ -11,7 +11,8 @@ import pytest
 
 from cli import run
 from fame.errors import FameError
-from fame.functionality.model import CategoryModel, load_model, save_model
+from fame.functionality.model import (RECOGNITION_INSIDE_WEIGHT, CategoryModel, load_model,
+                                      save_model)
 from fame.functionality.properties import NAMES, ShapeProperties, local_shape
 from fame.functionality.scoring import label_parts, score_shape
 from fame.functionality.train import make_example, train_category
@@ -388,9 +389,13 @@ def test_score_shape_reports_every_category(training, held_out_chairs):
     assert result["parts"] == shape.part_ids and result["empty_parts"] == []
     assert set(result["categories"]) == set(KINDS)
     for c, s in result["categories"].items():
-        assert set(s) == {"raw", "normalised", "space_free", "patches"}
+        assert set(s) == {"raw", "normalised", "recognition", "space_free", "patches"}
         assert isinstance(s["space_free"], bool)
         model = training["models"][c]
+        mask, feats = props.features()
+        raw = model.evaluate(feats, props.points[mask]).score
+        assert s["normalised"] == round(model.normalise(raw), 5)
+        assert s["recognition"] == round(model.normalise(raw, RECOGNITION_INSIDE_WEIGHT), 5)
         assert [p["type"] for p in s["patches"]] == model.patch_types
         for p in s["patches"]:
             assert sorted(p["part_weights"]) == shape.part_ids

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import FameError
-from .model import load_model
+from .model import RECOGNITION_INSIDE_WEIGHT, load_model
 
 #: A part is labelled only if a patch puts at least this share of its weight on it.
 LABEL_MINIMUM = 0.05
@@ -50,6 +50,14 @@ def score_category(model, props, parts=None) -> dict:
     props : fame.functionality.properties.ShapeProperties
     parts : list of int, optional
         Parts to keep (the whole shape if ``None``).
+
+    Returns
+    -------
+    dict
+        ``raw`` (s = 1 - d), ``normalised`` (the thesis's weights, what partial
+        matching compares with θ), ``recognition`` (equal weights, what names a
+        shape's category), ``space_free`` and, per proto-patch, its type,
+        whether its space is free and its weight sum per part.
     """
     mask, feats = props.features(parts)
     ev = model.evaluate(feats, props.points[mask])
@@ -59,6 +67,7 @@ def score_category(model, props, parts=None) -> dict:
     return {
         "raw": round(ev.score, 5),
         "normalised": round(model.normalise(ev.score), 5),
+        "recognition": round(model.normalise(ev.score, RECOGNITION_INSIDE_WEIGHT), 5),
         "space_free": all(free),
         "patches": [{"type": t, "space_free": f, "part_weights": s}
                     for t, f, s in zip(model.patch_types, free,
@@ -87,9 +96,9 @@ def score_shape(models, props, parts=None, part_ids=None) -> dict:
 
 
 def best_category(scores: dict) -> str:
-    """The category with the highest normalised score."""
+    """The category with the highest recognition score (see :func:`score_category`)."""
     cats = scores["categories"]
-    return max(sorted(cats), key=lambda c: cats[c]["normalised"])
+    return max(sorted(cats), key=lambda c: cats[c]["recognition"])
 
 
 def label_units(parts):
