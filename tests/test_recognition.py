@@ -8,7 +8,7 @@ import pytest
 
 from fame.functionality.evaluation import (accepted_categories, ceiling_stats, margin,
                                            margin_ceiling, margin_stats, renormalised,
-                                           thesis_stats, top1)
+                                           thesis_stats, top1, top1_by_weight)
 from fame.functionality.model import RECOGNITION_INSIDE_WEIGHT, CategoryModel
 from fame.functionality.predict import categorise, predict_category, source_names_category
 from fame.functionality.train import ranking_weights
@@ -102,6 +102,8 @@ def test_recognition_weighs_how_a_shape_ranks_among_a_categorys_own_shapes():
     assert recognition == renormalised(models, thesis, RECOGNITION_INSIDE_WEIGHT)
     assert recognition["chair"][1] == pytest.approx(0.625) and recognition["stool"][1] == 0.5
     assert top1(recognition) == "chair"
+    by_weight = top1_by_weight(models, [("chair", recognition)])
+    assert by_weight["shares"] == 0.0 and by_weight["0.5"] == 1.0 and len(by_weight) == 6
     stats = thesis_stats(models, [("chair", recognition)])
     assert stats["thesis_top1"] == 0.0 and stats["thesis_margin_median"] == pytest.approx(-0.1)
     empty = thesis_stats(models, [], "ikea_", accept={})

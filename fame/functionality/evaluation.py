@@ -152,6 +152,23 @@ def thesis_stats(models, rows, prefix="", accept=None) -> dict:
 WEIGHT_GRID = (RECOGNITION_INSIDE_WEIGHT, None, 0.25, 0.4, 0.6, 0.75)
 
 
+def top1_by_weight(models, rows, accept=None) -> dict:
+    """Top-1 of the same shapes under each ``w1`` of :data:`WEIGHT_GRID`.
+
+    Returns
+    -------
+    dict
+        ``{"shares" or str(w1): top-1}``, counting the neighbouring categories
+        of ``accept`` as right when it is given.
+    """
+    out = {}
+    for w in WEIGHT_GRID:
+        best = [(c, top1(renormalised(models, s, w))) for c, s in rows]
+        right = [b == c or (accept is not None and b in accept.get(c, ())) for c, b in best]
+        out["shares" if w is None else str(w)] = round(float(np.mean(right)), 4) if rows else None
+    return out
+
+
 def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> dict:
     """Top-1 on each fold's shapes of the ``w1`` that does best on the other folds.
 
@@ -228,7 +245,8 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
     return {"top1": sum(top1(s) == c for c, s in rows) / len(rows),
             **margin_stats([margin(s, c) for c, s in rows]),
             **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
-            **thesis_stats(models, rows), "auc": auc, "auc_median": float(np.median(list(auc.values()))),
+            **thesis_stats(models, rows), "top1_by_weight": top1_by_weight(models, rows),
+            "auc": auc, "auc_median": float(np.median(list(auc.values()))),
             "label_accuracy": label_ok / max(label_n, 1), "label_parts": label_n,
             "label_errors": [{"category": c, "part": n, "truth": t, "predicted": q, "count": k}
                              for (c, n, t, q), k in sorted(errors.items(),
@@ -281,7 +299,8 @@ def no_ikea() -> dict:
     """The IKEA figures when the real models are absent or not evaluated (all null)."""
     return {"ikea_top1": None, "ikea_top1_strict": None, **margin_stats([], "ikea_"),
             **ceiling_stats([], "ikea_"), **thesis_stats({}, [], "ikea_", {}),
-            **weight_cross_validation({}, [], {}),
+            **weight_cross_validation({}, [], {}), "ikea_top1_by_weight": {},
+            "ikea_top1_strict_by_weight": {},
             "ikea_per_category": {}, "ikea": []}
 
 
@@ -339,6 +358,8 @@ def ikea(models, data=None) -> dict:
             **margin_stats([r["margin"] for r in rows], "ikea_"),
             **ceiling_stats(ceilings, "ikea_"), **thesis_stats(models, scored, "ikea_", accept),
             **weight_cross_validation(models, scored, accept),
+            "ikea_top1_by_weight": top1_by_weight(models, scored, accept),
+            "ikea_top1_strict_by_weight": top1_by_weight(models, scored),
             "ikea_per_category": table, "ikea": rows}
 
 
