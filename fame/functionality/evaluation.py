@@ -47,7 +47,7 @@ def renormalised(models, scores, inside_weight=RECOGNITION_INSIDE_WEIGHT) -> dic
 
 
 def top1(scores) -> str:
-    """The category with the highest normalised score."""
+    """The category with the highest normalised score (ties to the first in alphabetical order)."""
     return max(sorted(scores), key=lambda c: scores[c][1])
 
 
@@ -307,11 +307,12 @@ def no_ikea() -> dict:
 def ikea(models, data=None) -> dict:
     """Recognition of the real IKEA models: top-1, margins and a per-category table.
 
-    ``ikea_top1_strict`` counts a model right when its highest normalised
-    score is the category its source word maps to (``data/category_map.yaml``);
-    ``ikea_top1`` also accepts the neighbouring categories of
-    ``data/category_accept.yaml``. The margin is the true category's normalised
-    score minus the best other category's.
+    ``ikea_top1_strict`` counts a model right when its highest recognition
+    score (:func:`all_scores`) is the category its source word maps to
+    (``data/category_map.yaml``); ``ikea_top1`` also accepts the neighbouring
+    categories of ``data/category_accept.yaml``. The margin is the true
+    category's recognition score minus the best other category's. The same
+    under the thesis's weights are ``ikea_thesis_*`` (:func:`thesis_stats`).
     """
     import tempfile
 
@@ -383,7 +384,7 @@ def plot_confusion(confusion, png) -> None:
             if mat[i, j]:
                 ax.text(j, i, int(mat[i, j]), ha="center", va="center", fontsize=8,
                         color="white" if mat[i, j] > mat[i].sum() / 2 else "black")
-    ax.set_xlabel("predicted (highest normalised score)")
+    ax.set_xlabel("predicted (highest recognition score)")
     ax.set_ylabel("true category")
     ax.set_title("held-out procedural shapes")
     fig.tight_layout()

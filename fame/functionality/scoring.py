@@ -162,7 +162,7 @@ def shape_labels(shape, props, models) -> dict:
 
     A shape that carries labels (a procedural shape, or one the user labelled)
     keeps them (``source: given``); otherwise the model of its category, or of
-    the best-scoring category when it has none, predicts them
+    the category of the best recognition score when it has none, predicts them
     (``source: predicted``, with the per-part patch weights).
     """
     given = {p.id: p.label for p in shape.parts}
