@@ -107,6 +107,21 @@ def margin_stats(margins, prefix="") -> dict:
             f"{prefix}margin_p10": round(float(np.percentile(m, 10)), 4)}
 
 
+def right_under(models, rows, inside_weight, accept=None) -> np.ndarray:
+    """Per shape, whether its top-1 under ``inside_weight`` is right: ``(n, 2)`` bool,
+    strict (its own category) and accepted (also the neighbours of ``accept``).
+
+    Parameters
+    ----------
+    rows : list of (str, dict)
+        Each shape's true category and its :func:`all_scores` (or raw scores).
+    """
+    accept = accept or {}
+    best = [(c, top1(renormalised(models, s, inside_weight))) for c, s in rows]
+    return np.array([(b == c, b == c or b in accept.get(c, ())) for c, b in best],
+                    bool).reshape(-1, 2)
+
+
 def thesis_stats(models, rows, prefix="", accept=None) -> dict:
     """Top-1, margins and the margin ceiling of the same shapes under the thesis's weights.
 
@@ -137,12 +152,10 @@ def thesis_stats(models, rows, prefix="", accept=None) -> dict:
         return {**top, **margin_stats([], f"{prefix}thesis_"),
                 **ceiling_stats([], f"{prefix}thesis_")}
     thesis = [(c, renormalised(models, s, None)) for c, s in rows]
-    best = [(c, top1(s)) for c, s in thesis]
-    out = {f"{prefix}thesis_top1": round(float(np.mean([b == c for c, b in best])), 4)}
+    right = right_under(models, rows, None, accept).mean(axis=0).round(4)
+    out = {f"{prefix}thesis_top1": float(right[0])}
     if accept is not None:
-        out[f"{prefix}thesis_top1_strict"] = out[f"{prefix}thesis_top1"]
-        out[f"{prefix}thesis_top1"] = round(float(np.mean(
-            [b == c or b in accept.get(c, ()) for c, b in best])), 4)
+        out[f"{prefix}thesis_top1"], out[f"{prefix}thesis_top1_strict"] = map(float, right[::-1])
     return {**out, **margin_stats([margin(s, c) for c, s in thesis], f"{prefix}thesis_"),
             **ceiling_stats([margin_ceiling(models, s, c, None) for c, s in thesis],
                             f"{prefix}thesis_")}
@@ -161,12 +174,10 @@ def top1_by_weight(models, rows, accept=None) -> dict:
         ``{"shares" or str(w1): top-1}``, counting the neighbouring categories
         of ``accept`` as right when it is given.
     """
-    out = {}
-    for w in WEIGHT_GRID:
-        best = [(c, top1(renormalised(models, s, w))) for c, s in rows]
-        right = [b == c or (accept is not None and b in accept.get(c, ())) for c, b in best]
-        out["shares" if w is None else str(w)] = round(float(np.mean(right)), 4) if rows else None
-    return out
+    column = 0 if accept is None else 1
+    return {"shares" if w is None else str(w):
+            round(float(right_under(models, rows, w, accept)[:, column].mean()), 4)
+            if rows else None for w in WEIGHT_GRID}
 
 
 def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> dict:
@@ -195,10 +206,7 @@ def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> di
     if len(rows) < folds:
         return {f"{prefix}top1_cv": None, f"{prefix}top1_strict_cv": None,
                 f"{prefix}cv_weights": []}
-    right = {}  # w -> per shape (strict, accepted)
-    for w in WEIGHT_GRID:
-        best = [(c, top1(renormalised(models, s, w))) for c, s in rows]
-        right[w] = np.array([(b == c, b == c or b in accept.get(c, ())) for c, b in best])
+    right = {w: right_under(models, rows, w, accept) for w in WEIGHT_GRID}
     fold = np.arange(len(rows)) % folds
     hits, chosen = np.zeros((len(rows), 2), bool), []
     for k in range(folds):
@@ -325,7 +333,7 @@ def ikea(models, data=None) -> dict:
     if not models_dirs:
         return no_ikea()
     accept = accepted_categories()
-    rows, ceilings, scored = [], [], []
+    rows, scored = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for model_dir in models_dirs:
             try:
@@ -342,7 +350,6 @@ def ikea(models, data=None) -> dict:
                          "accepted": best == truth[0] or best in accept.get(truth[0], ()),
                          "margin": round(margin(scores, truth[0]), 4),
                          "raw_scores": {c: round(float(v[0]), 6) for c, v in scores.items()}})
-            ceilings.append(margin_ceiling(models, scores, truth[0]))
             scored.append((truth[0], scores))
     if not rows:
         return no_ikea()
@@ -357,7 +364,8 @@ def ikea(models, data=None) -> dict:
     return {"ikea_top1": round(sum(r["accepted"] for r in rows) / len(rows), 4),
             "ikea_top1_strict": round(sum(r["strict"] for r in rows) / len(rows), 4),
             **margin_stats([r["margin"] for r in rows], "ikea_"),
-            **ceiling_stats(ceilings, "ikea_"), **thesis_stats(models, scored, "ikea_", accept),
+            **ceiling_stats([margin_ceiling(models, s, c) for c, s in scored], "ikea_"),
+            **thesis_stats(models, scored, "ikea_", accept),
             **weight_cross_validation(models, scored, accept),
             "ikea_top1_by_weight": top1_by_weight(models, scored, accept),
             "ikea_top1_strict_by_weight": top1_by_weight(models, scored),

@@ -312,7 +312,7 @@ class CategoryModel:
         if n1 + n2 == 0:
             return score
         p1, p2 = self.ranks(score)
-        if inside_weight is None:
+        if inside_weight is None:  # the thesis's shares, computed as they always were
             return float((n1 * p1 + n2 * p2) / (n1 + n2))
         w1, w2 = self.weights(inside_weight)
         return float(w1 * p1 + w2 * p2)
