@@ -30,6 +30,7 @@ rule model:
         category=alternatives(MODEL_CATEGORIES),
     params:
         relevance=config.get("models", {}).get("relevance", "fisher"),
+        space=config.get("models", {}).get("space", "box"),
     resources:
         mem_mb=3000,
         runtime=30,

@@ -124,6 +124,10 @@ properties:
         enum: [fisher, ranking]
         default: fisher
         description: How the relevance weights (Omega) are learned. fisher, a per-term Fisher criterion; ranking, the metric learning of Hu et al. 2016 (a pairwise logistic ranking loss of inside against outside shapes, started from and pulled towards the Fisher weights). The README gives both measured.
+      space:
+        enum: [box, region]
+        default: box
+        description: How a model places its functional spaces on a shape. box, the median of the training shapes' agent boxes at the located patch's centre; region, a closed region shaped by the located patch (the convex hull of its heavy points, extruded along the agent's direction as far as it reaches). The README gives both measured.
   matching:
     type: object
     description: The partial-matching experiment (the seed's chapter 5) on two-parent hybrids of the parents (results/matching).

@@ -9,7 +9,7 @@ def job(smk, log):
 
     examples = load_examples(smk.input.shapes, smk.input.points, smk.input.scenes, log)
     model = train_category(smk.wildcards.category, examples, log,
-                           relevance=smk.params.relevance)
+                           relevance=smk.params.relevance, space=smk.params.space)
     save_model(model, smk.output.model)
     write_json(smk.output.summary, model_summary(model))
 

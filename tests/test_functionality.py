@@ -217,6 +217,64 @@ def test_functional_spaces_turn_and_mirror_with_the_shape(training):
         assert np.allclose(blocked[name], blocked["as built"], equal_nan=True), name
 
 
+def test_a_region_space_follows_the_patch_outline():
+    """Above a round seat the region is a round prism; the box spans its bounding square."""
+    from fame.functionality.spaces import place_space
+
+    rng = np.random.default_rng(0)
+    angle, radius = rng.uniform(0, 2 * np.pi, 800), np.sqrt(rng.uniform(0, 1, 800)) * 0.3
+    seat = np.c_[radius * np.cos(angle), radius * np.sin(angle), np.full(800, 0.45)]
+    legs = np.c_[rng.uniform(-0.3, 0.3, (400, 2)), rng.uniform(0, 0.45, 400)]
+    points = np.r_[seat, legs]
+    W = np.r_[np.full(800, 1 / 800), np.zeros(400)]
+    region = place_space("region", "sitting", None, W, points)
+    diag = np.linalg.norm(np.ptp(points, axis=0))
+    above = 0.45 + 0.1 * diag
+    assert region.contains(np.array([[0.0, 0.0, above]]))[0], "above the seat's centre"
+    corner = np.array([[0.19, 0.19, above]])  # inside the inset square, outside the inset disc
+    assert not region.contains(corner)[0]
+    assert not region.contains(np.array([[0.0, 0.0, 0.3]]))[0], "below the seat"
+    box = place_space("box", "sitting", np.array([[-0.21, -0.21, 0.01], [0.21, 0.21, 0.25]]) / diag,
+                      W, points)
+    assert box.contains(corner)[0], "the box's corner"
+
+
+def test_region_spaces_train_save_and_block_like_boxes(training, tmp_path):
+    """``models.space: region``: trained tolerances, saved kind, free as built, a board blocks."""
+    from fame.functionality.train import train_category
+
+    chair = train_category("chair", training["examples"], space="region")
+    assert chair.space_kind == "region" and len(chair.space_tolerance) == len(chair.patch_types)
+    save_model(chair, tmp_path / "chair.npz")
+    assert load_model(tmp_path / "chair.npz").space_kind == "region"
+    sitting = chair.patch_types.index("sitting")
+    cloud = sample_points(generate("chair", 1, 0), 1024)
+    props = ShapeProperties.from_cloud(cloud)
+    W = chair.evaluate(props.features()[1], props.points).W
+    assert chair.space_free(W, props.points)[sitting]
+    seat = W[:, sitting] >= 0.25 * W[:, sitting].max()
+    lo, hi = props.points[seat].min(axis=0), props.points[seat].max(axis=0)
+    diag = np.linalg.norm(np.ptp(props.points, axis=0))
+    grid = np.stack(np.meshgrid(np.linspace(lo[0], hi[0], 40), np.linspace(lo[1], hi[1], 40)),
+                    -1).reshape(-1, 2)
+    board = np.c_[grid, np.full(len(grid), hi[2] + 0.12 * diag)]
+    assert not chair.space_free(W, props.points, np.r_[props.points, board])[sitting]
+    with pytest.raises(ValueError, match="space kind"):
+        train_category("chair", training["examples"], space="sphere")
+
+
+def test_a_model_file_with_an_unknown_space_kind_is_refused(training, tmp_path):
+    save_model(training["models"]["chair"], tmp_path / "good.npz")
+    with np.load(tmp_path / "good.npz") as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["space_kind"] = np.array("sphere")
+    with open(tmp_path / "odd.npz", "wb") as fh:
+        np.savez(fh, **arrays)
+    with pytest.raises(FameError, match="space kind 'sphere'") as info:
+        load_model(tmp_path / "odd.npz")
+    assert "odd.npz" in str(info.value)
+
+
 def test_nearest_takes_one_training_descriptor_per_group():
     from fame.functionality.bank import nearest
 

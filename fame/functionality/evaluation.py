@@ -264,6 +264,121 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
                            for c, s in rows]}
 
 
+#: Obstacles of the functional-space test (shares of the agent's box): a
+#: cushion of half its size in every dimension at its centre, and a board
+#: across it of this share of its extent along the agent's direction; the
+#: cushion moved sideways by this share of the diagonal beyond the box's side
+#: is a near miss.
+CUSHION, BOARD, BESIDE_GAP = 0.5, 0.1, 0.02
+
+
+def spaces(models, seed=1, count=10) -> dict:
+    """Does the functional-space check see what blocks a shape's functions, and only that?
+
+    On each held-out shape (library seed ``seed``, ``count`` per category),
+    the category's model locates its proto-patches, and each interaction of
+    the shape's simulated scene whose type is a proto-patch with a space is a
+    case: the space is checked
+    (:meth:`fame.functionality.model.CategoryModel.space_free`) on the shape
+    as it is (it should be free), with a cushion or a board (a solid box, see
+    :data:`CUSHION` and :data:`BOARD`) in the agent's space (it should be
+    blocked), and with the cushion moved sideways just out of the agent's
+    space (it should be free, as arms beside a seat are). Obstacle points are
+    drawn on the box's surface at the shape's point density.
+
+    Returns
+    -------
+    dict
+        ``space_kind`` (the models'), ``space_cases``, ``space_free_rate``,
+        ``space_cushion_detect_rate``, ``space_board_detect_rate``,
+        ``space_beside_free_rate``; ``space_cushion_auc`` and
+        ``space_board_auc``, the mean over proto-patches (category and type)
+        of the ROC AUC of the occupancy with the obstacle against the
+        occupancy of the shapes as they are, which does not depend on the
+        tolerances; and ``space_per_type``, the four rates per interaction type.
+    """
+    from ..library import generate
+    from ..preprocess import PreprocessParams, sample
+    from .scenes import SPACE, simulate
+
+    rng = np.random.default_rng(seed)
+    tally, occupancy = {}, {}
+    for c in [c for c in CATEGORIES if c in models]:
+        model = models[c]
+        for i in range(count):
+            shape = generate(c, seed, i)
+            cloud = sample(shape, PreprocessParams())
+            props = ShapeProperties.from_cloud(cloud)
+            points = props.points
+            W = model.evaluate(props.features()[1], points).W
+            area = sum(float(shape.part_mesh(pid).area) for pid in shape.part_ids)
+            diag = float(np.linalg.norm(np.ptp(points, axis=0)))
+            density = len(points) / max(area, 1e-12)
+            for inter in simulate(shape, cloud)["interactions"]:
+                t = inter["type"]
+                if t not in model.patch_types or inter["space"] is None:
+                    continue
+                k = model.patch_types.index(t)
+                if np.isnan(model.spaces[k]).any():
+                    continue
+                centroid = _patch_centroid(inter, points)
+                lo = centroid + np.asarray(inter["space"]["lo"]) * diag
+                hi = centroid + np.asarray(inter["space"]["hi"]) * diag
+                half = CUSHION * (hi - lo) / 2
+                cushion = _box_points((lo + hi) / 2, half, density, rng)
+                board_half = (hi - lo) / 2
+                board_half[1 if SPACE[t][0] == "front" else 2] *= BOARD
+                board = _box_points((lo + hi) / 2, board_half, density, rng)
+                side = int(np.argmax((hi - lo)[:2]))
+                beside = cushion.copy()
+                beside[:, side] += (hi - lo)[side] / 2 + BESIDE_GAP * diag + half[side]
+                occ = [model.space_occupancy(W, points, np.r_[points, extra])[k]
+                       for extra in (np.zeros((0, 3)), cushion, board, beside)]
+                ok = [occ[0] <= model.space_tolerance[k], occ[1] > model.space_tolerance[k],
+                      occ[2] > model.space_tolerance[k], occ[3] <= model.space_tolerance[k]]
+                row = tally.setdefault(t, np.zeros(5))
+                row += [*ok, 1]
+                occupancy.setdefault((c, t), []).append(occ[:3])
+
+    def rates(r):
+        n = max(int(r[4]), 1)
+        return {"free": round(r[0] / n, 4), "cushion_detect": round(r[1] / n, 4),
+                "board_detect": round(r[2] / n, 4), "beside_free": round(r[3] / n, 4),
+                "cases": int(r[4])}
+
+    total = rates(np.sum(list(tally.values()), axis=0) if tally else np.zeros(5))
+    groups = [np.array(v) for v in occupancy.values()]
+    auc = {name: round(float(np.mean([roc_auc(g[:, j], g[:, 0]) for g in groups])), 4)
+           if groups else None for j, name in ((1, "cushion"), (2, "board"))}
+    return {"space_kind": sorted({m.space_kind for m in models.values()}),
+            "space_cases": total["cases"], "space_free_rate": total["free"],
+            "space_cushion_detect_rate": total["cushion_detect"],
+            "space_board_detect_rate": total["board_detect"],
+            "space_beside_free_rate": total["beside_free"],
+            "space_cushion_auc": auc["cushion"], "space_board_auc": auc["board"],
+            "space_per_type": {t: rates(r) for t, r in sorted(tally.items())}}
+
+
+def _patch_centroid(interaction, points) -> np.ndarray:
+    """The weighted centroid of a scene interaction's patch."""
+    idx = np.array([int(i) for i in interaction["weights"]])
+    w = np.array(list(interaction["weights"].values()), float)
+    return w @ points[idx] / w.sum()
+
+
+def _box_points(centre, half, density, rng) -> np.ndarray:
+    """Points on the surface of an axis-aligned box, ``density`` per unit area (at least 8)."""
+    size = 2 * np.asarray(half, float)
+    faces = [(a, s) for a in range(3) for s in (-1, 1)]
+    areas = np.array([np.prod(np.delete(size, a)) for a, _ in faces])
+    n = max(8, int(round(density * areas.sum())))
+    pick = rng.choice(len(faces), size=n, p=areas / areas.sum())
+    pts = centre + (rng.random((n, 3)) - 0.5) * size
+    for f, (a, s) in enumerate(faces):
+        pts[pick == f, a] = centre[a] + s * half[a]
+    return pts
+
+
 #: Category pairs of the hybrid test (first joined to the left of the second).
 HYBRID_PAIRS = [("chair", "desk"), ("chair", "table"), ("shelf", "cart"), ("stool", "cabinet"),
                 ("bed", "shelf"), ("bench", "coat_stand"), ("sofa", "tv_bench"),
@@ -447,6 +562,7 @@ def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data
 
     result = heldout(models, seed=seed, count=count, log=log)
     result.update(hybrids(models))
+    result.update(spaces(models, seed=seed, count=count))
     result.update(ikea(models, data) if real_data else no_ikea())
     if out_dir is not None:
         plot_confusion(result["confusion"], Path(out_dir) / "confusion.png")

@@ -25,7 +25,8 @@ import numpy as np
 from .bank import ModelBank
 from .descriptors import BINARY, BINS, DTYPE, Evaluation
 from .properties import NAMES, footprint_axes
-from .scenes import INWARD_SPACES
+from .spaces import (CENTRAL, SPACE_KINDS, box_from_frame, box_to_frame,  # noqa: F401
+                     footprint, place_space, space_frame)
 
 #: Points sub-sampled for binary descriptors.
 PAIR_SAMPLES = 48
@@ -40,75 +41,6 @@ SPACE_TOLERANCE = 0.03
 RECOGNITION_INSIDE_WEIGHT = 0.5
 #: Model format version.
 VERSION = 10
-#: A patch whose centre lies within this share of the footprint's half-sides of the
-#: footprint's centre has no inward direction (see :func:`space_frame`).
-CENTRAL = 0.25
-
-
-def space_frame(centre, footprint, inward: bool) -> tuple:
-    """The horizontal frame in which a functional space is stored.
-
-    A model keeps its functional spaces in a frame of the (partial) shape, not
-    in world axes, so that a quarter turn or a mirror image of a shape about
-    the up axis moves each space with the shape. Frame axis 0 is the *across*
-    axis, 1 the *depth* axis, 2 stays up.
-
-    * The depth axis of a space with a direction of its own (``inward``, such
-      as the torso in front of a chair's back) is the world axis along which
-      the patch's ``centre`` lies farthest off the footprint's centre, in
-      half-sides: the library's chairs face −Y with their backs at the rear, so
-      the space in front of a back lies towards the shape's centre. A patch
-      within :data:`CENTRAL` of the centre along both axes, and every other
-      space (above a seat, below a hook, around a handle), takes the
-      footprint's shorter side as depth
-      (:func:`fame.functionality.properties.footprint_axes`).
-    * Each frame axis points from the patch towards the footprint's centre
-      (positive where the patch lies on the centre).
-
-    Parameters
-    ----------
-    centre : (3,) float
-        The patch's centre.
-    footprint : ((2,) float, (2,) float)
-        The horizontal box (lo, hi) of the points the patch was located on
-        (:func:`footprint`).
-    inward : bool
-        Whether the space has a direction of its own.
-
-    Returns
-    -------
-    (tuple of int, tuple of int)
-        The world axes of frame axes 0 and 1, and their signs (±1).
-    """
-    lo, hi = footprint
-    offset = ((lo + hi) / 2 - np.asarray(centre)[:2]) / np.maximum((hi - lo) / 2, 1e-12)
-    depth = footprint_axes(np.r_[hi - lo, 0.0])[1]
-    if inward and np.abs(offset).max() >= CENTRAL:
-        depth = int(np.argmax(np.abs(offset)))
-    axes = (1 - depth, depth)
-    return axes, tuple(1 if offset[a] >= 0 else -1 for a in axes)
-
-
-def footprint(points) -> tuple:
-    """The horizontal bounding box ``(lo, hi)`` of ``points``, as :func:`space_frame` takes it."""
-    return points[:, :2].min(axis=0), points[:, :2].max(axis=0)
-
-
-def box_to_frame(box, axes, signs) -> np.ndarray:
-    """A box ``(2, 3)`` (lo, hi) relative to a patch centre, from world axes into a frame."""
-    box = np.asarray(box, float)
-    out = box.copy()
-    for k, (axis, sign) in enumerate(zip(axes, signs)):
-        out[:, k] = box[:, axis] if sign > 0 else -box[::-1, axis]
-    return out
-
-
-def box_from_frame(box, axes, signs) -> np.ndarray:
-    """The inverse of :func:`box_to_frame`: the same mapping with the inverse signed axes."""
-    inverse = {axis: (k, sign) for k, (axis, sign) in enumerate(zip(axes, signs))}
-    return box_to_frame(box, *zip(*(inverse[k] for k in range(len(axes)))))
-
-
 def unary_onehot(features):
     """One-hot bins of every property, ``(n, F * BINS)`` float."""
     bins = np.minimum((features * BINS).astype(int), BINS - 1)
@@ -219,6 +151,11 @@ class CategoryModel:
         Per proto-patch, the share of points its functional space may hold and
         still count as free (learned from the category's training shapes, see
         :func:`fame.functionality.train.space_tolerances`).
+    space_kind : str
+        How the functional spaces are placed on a shape, one of
+        :data:`fame.functionality.spaces.SPACE_KINDS`: the median ``box`` of
+        ``spaces`` at the patch's centre, or a ``region`` shaped by the patch
+        located on the shape (:func:`fame.functionality.spaces.space_contains`).
     """
 
     category: str
@@ -232,6 +169,7 @@ class CategoryModel:
     outside: np.ndarray = field(default_factory=lambda: np.zeros(0))
     label_threshold: float | np.ndarray = 0.5
     space_tolerance: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    space_kind: str = "box"
 
     # ----------------------------------------------------------------- scoring
     def evaluate(self, features, points, exclude=None, prepared=None) -> Evaluation:
@@ -338,17 +276,12 @@ class CategoryModel:
             NaN for proto-patches without a functional space.
         """
         obstacles = points if obstacles is None else obstacles
-        diag = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12)
-        box = footprint(points)
         out = np.full(len(self.patch_types), np.nan)
-        for i in range(len(self.patch_types)):
+        for i, patch_type in enumerate(self.patch_types):
             if np.isnan(self.spaces[i]).any():
                 continue
-            centre = W[:, i].astype(np.float64) @ points
-            frame = space_frame(centre, box, self.patch_types[i] in INWARD_SPACES)
-            rel = box_from_frame(self.spaces[i], *frame)
-            lo, hi = centre + rel[0] * diag, centre + rel[1] * diag
-            out[i] = ((obstacles >= lo) & (obstacles <= hi)).all(axis=1).sum() / max(len(points), 1)
+            space = place_space(self.space_kind, patch_type, self.spaces[i], W[:, i], points)
+            out[i] = space.contains(obstacles).sum() / max(len(points), 1)
         return out
 
     def space_free(self, W, points, obstacles=None):
@@ -369,7 +302,8 @@ def save_model(model: CategoryModel, path) -> None:
               "alpha": model.alpha, "spaces": model.spaces, "inside": model.inside,
               "outside": model.outside, "properties": np.array(NAMES),
               "label_threshold": np.array(model.label_threshold),
-              "space_tolerance": np.asarray(model.space_tolerance, float)}
+              "space_tolerance": np.asarray(model.space_tolerance, float),
+              "space_kind": np.array(model.space_kind)}
     for i, u in enumerate(model.unary):
         arrays[f"unary_{i}"] = u
     for (i, j), b in model.binary.items():
@@ -408,6 +342,10 @@ def load_model(path) -> CategoryModel:
         raise FameError(f"model file lacks {missing}: retrain the models", path)
     if tuple(str(x) for x in data["properties"]) != NAMES:
         raise FameError("model was trained with other point properties: retrain", path)
+    space_kind = str(data.get("space_kind", "box"))
+    if space_kind not in SPACE_KINDS:
+        raise FameError(f"unknown functional space kind {space_kind!r}, expected one of "
+                        f"{list(SPACE_KINDS)}: retrain the models", path, "space_kind")
     binary = {}
     for key, value in data.items():
         if key.startswith("binary_"):
@@ -416,4 +354,5 @@ def load_model(path) -> CategoryModel:
     return CategoryModel(str(data["category"]), [str(t) for t in data["patch_types"]],
                          [data[f"unary_{i}"] for i in range(m)], binary, data["ratio"],
                          data["alpha"], data["spaces"], data["inside"], data["outside"],
-                         np.asarray(data["label_threshold"], float), data["space_tolerance"])
+                         np.asarray(data["label_threshold"], float), data["space_tolerance"],
+                         space_kind)

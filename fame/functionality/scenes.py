@@ -71,13 +71,25 @@ def contact_weights(kind, points, normals):
     return w if w.sum() > 0 else np.ones(len(points))
 
 
+#: A point shapes its patch's space when its weight is at least this share of the
+#: patch's largest weight.
+HEAVY = 0.25
+#: The space is inset by this share of the heavy points' extent on every side.
+INSET = 0.15
+#: The space starts this share of the diagonal away from the patch.
+GAP = 0.01
+
+
 def space_box(direction, depth, patch_points, weights, diag):
-    """The agent's box ``(lo, hi)`` next to a patch, in absolute coordinates."""
-    heavy = patch_points[weights >= 0.25 * weights.max()]
+    """The agent's box ``(lo, hi)`` next to a patch, in absolute coordinates.
+
+    ``None`` for an interaction without a space (``direction`` "none").
+    """
+    heavy = patch_points[weights >= HEAVY * weights.max()]
     lo, hi = heavy.min(axis=0), heavy.max(axis=0)
-    inset = 0.15 * (hi - lo)
+    inset = INSET * (hi - lo)
     lo, hi = lo + inset, hi - inset
-    gap, reach = 0.01 * diag, depth * diag
+    gap, reach = GAP * diag, depth * diag
     if direction == "above":
         return np.r_[lo[:2], hi[2] + gap], np.r_[hi[:2], hi[2] + gap + reach]
     if direction == "front":

@@ -12,6 +12,7 @@ from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descript
                     footprint, pair_onehot, pair_sample, space_frame, unary_onehot)
 from .properties import NAMES, ShapeProperties
 from .scenes import INWARD_SPACES, dense_weights
+from .spaces import SPACE_KINDS
 
 
 #: Key of the whole shape among an example's patches (the binary context patch).
@@ -148,6 +149,9 @@ def ranking_weights(terms, inside, start=None, prior=RANK_PRIOR, steps=RANK_STEP
 #: that measured better on validation shapes (library seed 3, see the README).
 RELEVANCE = "fisher"
 RELEVANCE_METHODS = ("fisher", "ranking")
+#: How the functional spaces are placed on a shape (``models.space``; see
+#: :mod:`fame.functionality.spaces`).
+SPACE = "box"
 #: Rounds of locating the patches and re-learning Ω under the new weights.
 RELEVANCE_ROUNDS = 1
 
@@ -226,7 +230,8 @@ def space_tolerances(model, pairs) -> np.ndarray:
     return np.round(out, 4)
 
 
-def train_category(category, examples, log=None, relevance=None) -> CategoryModel:
+def train_category(category, examples, log=None, relevance=None,
+                   space=None) -> CategoryModel:
     """Learn the model of one category from all training examples.
 
     Proto-patches are the interaction types seen on at least :data:`PATCH_SHARE`
@@ -239,10 +244,17 @@ def train_category(category, examples, log=None, relevance=None) -> CategoryMode
     ----------
     relevance : str, optional
         How Ω is learned (default :data:`RELEVANCE`).
+    space : str, optional
+        How the functional spaces are placed on a shape, one of
+        :data:`fame.functionality.spaces.SPACE_KINDS` (default :data:`SPACE`);
+        the space tolerances are learned under it.
     """
     relevance = RELEVANCE if relevance is None else relevance
     if relevance not in RELEVANCE_METHODS:
         raise ValueError(f"unknown relevance learning {relevance!r}")
+    space = SPACE if space is None else space
+    if space not in SPACE_KINDS:
+        raise ValueError(f"unknown functional space kind {space!r}")
     ins = [e for e in examples if category in e.categories]
     if not ins:
         from ..errors import FameError
@@ -284,6 +296,7 @@ def train_category(category, examples, log=None, relevance=None) -> CategoryMode
     model.inside, model.outside = np.sort(scores[inside]), np.sort(scores[~inside])
     own = [(e, v) for e, v, k in zip(examples, evals, inside) if k]
     model.label_threshold = _label_thresholds(model, own)
+    model.space_kind = space
     model.space_tolerance = space_tolerances(model, own)
     if log:
         log(f"{category}: {len(ins)} shapes, proto-patches {types}, "
@@ -333,6 +346,7 @@ def model_summary(model) -> dict:
         "alpha": dict(zip(names, np.round(model.alpha, 5).tolist())),
         "label_threshold": dict(zip(model.patch_types,
                                     np.asarray(model.label_threshold, float).tolist())),
+        "space_kind": model.space_kind,
         "space_tolerance": dict(zip(model.patch_types, np.round(model.space_tolerance, 4).tolist())),
         "inside_scores": np.round(model.inside, 5).tolist(),
         "outside_scores": np.round(model.outside, 5).tolist(),
