@@ -258,6 +258,9 @@ class CategoryModel:
     def space_occupancy(self, W, points, obstacles=None):
         """Per proto-patch, the share of points inside its functional space.
 
+        The space is placed as :attr:`space_kind` says
+        (:func:`fame.functionality.spaces.place_space`).
+
         Parameters
         ----------
         W : (k, m) float
