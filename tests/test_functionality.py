@@ -184,7 +184,7 @@ def test_a_quarter_turn_about_the_up_axis_changes_no_score(training):
 
 def test_functional_spaces_turn_and_mirror_with_the_shape(training):
     """The space in front of a chair's back lies in front of it however the chair faces."""
-    from fame.functionality.model import CENTRAL, footprint, space_frame
+    from fame.functionality.spaces import CENTRAL, footprint, space_frame
 
     chair = training["models"]["chair"]
     leaning = chair.patch_types.index("leaning")

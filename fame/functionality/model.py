@@ -25,8 +25,7 @@ import numpy as np
 from .bank import ModelBank
 from .descriptors import BINARY, BINS, DTYPE, Evaluation
 from .properties import NAMES, footprint_axes
-from .spaces import (CENTRAL, SPACE_KINDS, box_from_frame, box_to_frame,  # noqa: F401
-                     footprint, place_space, space_frame)
+from .spaces import SPACE_KINDS, place_space
 
 #: Points sub-sampled for binary descriptors.
 PAIR_SAMPLES = 48

@@ -8,11 +8,11 @@ import numpy as np
 
 from ..vocab import LABELS
 from .descriptors import BINARY, BINS
-from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor, box_to_frame,
-                    footprint, pair_onehot, pair_sample, space_frame, unary_onehot)
+from .model import (PATCH_SHARE, SPACE_TOLERANCE, CategoryModel, binary_descriptor, pair_onehot,
+                    pair_sample, unary_onehot)
 from .properties import NAMES, ShapeProperties
 from .scenes import INWARD_SPACES, dense_weights
-from .spaces import SPACE_KINDS
+from .spaces import SPACE_KINDS, box_to_frame, footprint, space_frame
 
 
 #: Key of the whole shape among an example's patches (the binary context patch).
@@ -72,7 +72,7 @@ def _ratio(ins, types):
 
 def _spaces(ins, types):
     """Per proto-patch, the median of the training shapes' spaces, each in its patch's frame
-    (:func:`fame.functionality.model.space_frame`)."""
+    (:func:`fame.functionality.spaces.space_frame`)."""
     out = np.full((len(types), 2, 3), np.nan)
     for i, t in enumerate(types):
         boxes = [box_to_frame(e.spaces[t], *space_frame(e.patches[t] @ e.props.points,
