@@ -25,7 +25,7 @@ import numpy as np
 from .bank import ModelBank
 from .descriptors import BINARY, BINS, DTYPE, Evaluation
 from .properties import NAMES, footprint_axes
-from .spaces import SPACE_KINDS, place_space
+from .spaces import SPACE_KINDS, place_space, points_bounds
 
 #: Points sub-sampled for binary descriptors.
 PAIR_SAMPLES = 48
@@ -279,10 +279,12 @@ class CategoryModel:
         """
         obstacles = points if obstacles is None else obstacles
         out = np.full(len(self.patch_types), np.nan)
+        bounds = points_bounds(points)
         for i, patch_type in enumerate(self.patch_types):
             if np.isnan(self.spaces[i]).any():
                 continue
-            space = place_space(self.space_kind, patch_type, self.spaces[i], W[:, i], points)
+            space = place_space(self.space_kind, patch_type, self.spaces[i], W[:, i], points,
+                                bounds)
             out[i] = space.contains(obstacles).sum() / max(len(points), 1)
         return out
 

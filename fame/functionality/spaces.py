@@ -115,29 +115,29 @@ def box_from_frame(box, axes, signs) -> np.ndarray:
 class PlacedSpace:
     """One proto-patch's functional space placed on a shape.
 
-    Coordinates ``q = turn @ x`` are the patch's frame (across, depth, up,
-    with ``-depth`` towards the footprint's centre); the space is the box
-    ``lo <= q <= hi``, cut, when it has one, by the prism of the convex
-    polygon ``equations`` (half-planes over the axes ``cross``, the agent's
-    cross-section).
+    The space is the box ``lo <= q <= hi``, cut, when it has one, by the
+    prism of the convex polygon ``equations`` (half-planes over the axes
+    ``cross``, the agent's cross-section). Coordinates are ``q = turn @ x``,
+    the patch's frame (across, depth, up, with ``-depth`` towards the
+    footprint's centre), or world coordinates ``q = x`` without a ``turn``.
     """
 
-    turn: np.ndarray
     lo: np.ndarray
     hi: np.ndarray
+    turn: np.ndarray | None = None
     cross: tuple = (0, 1)
     equations: np.ndarray | None = None
 
     def contains(self, points) -> np.ndarray:
         """Which ``points`` ``(q, 3)`` lie in the space, ``(q,)`` bool."""
-        q = points @ self.turn.T
+        q = points if self.turn is None else points @ self.turn.T
         inside = (q >= self.lo).all(axis=1) & (q <= self.hi).all(axis=1)
         if self.equations is not None:
             inside &= _in_convex(q[:, list(self.cross)], self.equations)
         return inside
 
 
-def place_space(kind, patch_type, box, W_i, points) -> PlacedSpace:
+def place_space(kind, patch_type, box, W_i, points, bounds=None) -> PlacedSpace:
     """One proto-patch's functional space placed on a (partial) shape.
 
     Parameters
@@ -155,23 +155,30 @@ def place_space(kind, patch_type, box, W_i, points) -> PlacedSpace:
     points : (k, 3) float
         The points the patch was located on; their box diagonal and footprint
         size and orient the space.
+    bounds : tuple, optional
+        :func:`points_bounds` of ``points``, when already computed (one per
+        shape for all its proto-patches).
     """
     if kind not in SPACE_KINDS:
         raise ValueError(f"unknown functional space kind {kind!r}; expected one of {SPACE_KINDS}")
-    diag = max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12)
+    diag, box_2d = points_bounds(points) if bounds is None else bounds
     centre = W_i.astype(np.float64) @ points
-    axes, signs = space_frame(centre, footprint(points), patch_type in INWARD_SPACES)
-    turn = np.zeros((3, 3))
-    turn[0, axes[0]], turn[1, axes[1]], turn[2, 2] = signs[0], -signs[1], 1.0
+    axes, signs = space_frame(centre, box_2d, patch_type in INWARD_SPACES)
     direction, depth = SPACE[patch_type]
-    cross = (0, 2) if direction == "front" else (0, 1)
     if kind == "box" or direction == "around":
         rel = box_from_frame(box, axes, signs)
-        corners = np.stack([centre + rel[0] * diag, centre + rel[1] * diag]) @ turn.T
-        return PlacedSpace(turn, corners.min(axis=0), corners.max(axis=0))
+        return PlacedSpace(centre + rel[0] * diag, centre + rel[1] * diag)
+    turn = np.zeros((3, 3))
+    turn[0, axes[0]], turn[1, axes[1]], turn[2, 2] = signs[0], -signs[1], 1.0
+    cross = (0, 2) if direction == "front" else (0, 1)
     heavy = points[W_i >= HEAVY * W_i.max()] @ turn.T
     lo, hi = space_box(direction, depth, heavy, np.ones(len(heavy)), diag)
-    return PlacedSpace(turn, lo, hi, cross, _inset_hull(heavy[:, list(cross)]))
+    return PlacedSpace(lo, hi, turn, cross, _inset_hull(heavy[:, list(cross)]))
+
+
+def points_bounds(points) -> tuple:
+    """The box diagonal (at least 1e-12) and the :func:`footprint` of ``points``."""
+    return max(float(np.linalg.norm(np.ptp(points, axis=0))), 1e-12), footprint(points)
 
 
 def _inset_hull(points2d):
