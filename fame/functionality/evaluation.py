@@ -299,7 +299,7 @@ def spaces(models, seed=1, count=10) -> dict:
     """
     from ..library import generate
     from ..preprocess import PreprocessParams, sample
-    from .scenes import SPACE, simulate
+    from .scenes import SPACE, dense_weights, simulate
 
     rng = np.random.default_rng(seed)
     tally, occupancy = {}, {}
@@ -314,6 +314,7 @@ def spaces(models, seed=1, count=10) -> dict:
             area = sum(float(shape.part_mesh(pid).area) for pid in shape.part_ids)
             diag = float(np.linalg.norm(np.ptp(points, axis=0)))
             density = len(points) / max(area, 1e-12)
+            as_built = model.space_occupancy(W, points)
             for inter in simulate(shape, cloud)["interactions"]:
                 t = inter["type"]
                 if t not in model.patch_types or inter["space"] is None:
@@ -321,7 +322,7 @@ def spaces(models, seed=1, count=10) -> dict:
                 k = model.patch_types.index(t)
                 if np.isnan(model.spaces[k]).any():
                     continue
-                centroid = _patch_centroid(inter, points)
+                centroid = dense_weights(inter, len(points)) @ points  # the weights sum to 1
                 lo = centroid + np.asarray(inter["space"]["lo"]) * diag
                 hi = centroid + np.asarray(inter["space"]["hi"]) * diag
                 half = CUSHION * (hi - lo) / 2
@@ -332,8 +333,8 @@ def spaces(models, seed=1, count=10) -> dict:
                 side = int(np.argmax((hi - lo)[:2]))
                 beside = cushion.copy()
                 beside[:, side] += (hi - lo)[side] / 2 + BESIDE_GAP * diag + half[side]
-                occ = [model.space_occupancy(W, points, np.r_[points, extra])[k]
-                       for extra in (np.zeros((0, 3)), cushion, board, beside)]
+                occ = [as_built[k]] + [model.space_occupancy(W, points, np.r_[points, extra])[k]
+                                       for extra in (cushion, board, beside)]
                 ok = [occ[0] <= model.space_tolerance[k], occ[1] > model.space_tolerance[k],
                       occ[2] > model.space_tolerance[k], occ[3] <= model.space_tolerance[k]]
                 row = tally.setdefault(t, np.zeros(5))
@@ -357,13 +358,6 @@ def spaces(models, seed=1, count=10) -> dict:
             "space_beside_free_rate": total["beside_free"],
             "space_cushion_auc": auc["cushion"], "space_board_auc": auc["board"],
             "space_per_type": {t: rates(r) for t, r in sorted(tally.items())}}
-
-
-def _patch_centroid(interaction, points) -> np.ndarray:
-    """The weighted centroid of a scene interaction's patch."""
-    idx = np.array([int(i) for i in interaction["weights"]])
-    w = np.array(list(interaction["weights"].values()), float)
-    return w @ points[idx] / w.sum()
 
 
 def _box_points(centre, half, density, rng) -> np.ndarray:

@@ -40,6 +40,8 @@ SPACE_TOLERANCE = 0.03
 RECOGNITION_INSIDE_WEIGHT = 0.5
 #: Model format version.
 VERSION = 10
+
+
 def unary_onehot(features):
     """One-hot bins of every property, ``(n, F * BINS)`` float."""
     bins = np.minimum((features * BINS).astype(int), BINS - 1)
@@ -154,7 +156,7 @@ class CategoryModel:
         How the functional spaces are placed on a shape, one of
         :data:`fame.functionality.spaces.SPACE_KINDS`: the median ``box`` of
         ``spaces`` at the patch's centre, or a ``region`` shaped by the patch
-        located on the shape (:func:`fame.functionality.spaces.space_contains`).
+        located on the shape (:func:`fame.functionality.spaces.place_space`).
     """
 
     category: str

@@ -32,9 +32,9 @@ it. ``box`` is the default: the region measured no better (see the README,
 
 from __future__ import annotations
 
-import numpy as np
-
 from dataclasses import dataclass
+
+import numpy as np
 
 from .properties import footprint_axes
 from .scenes import HEAVY, INSET, INWARD_SPACES, SPACE, space_box
@@ -193,12 +193,11 @@ def _inset_hull(points2d):
         hull = ConvexHull(points2d)
     except QhullError:
         return None
-    corners = points2d[hull.vertices]
-    centre = corners.mean(axis=0)
-    try:
-        return ConvexHull(centre + (1 - 2 * INSET) * (corners - centre)).equations
-    except QhullError:
-        return None
+    centre = points2d[hull.vertices].mean(axis=0)
+    shrink = 1 - 2 * INSET  # x = c + shrink (y - c) maps the hull onto the inset one
+    equations = hull.equations.copy()
+    equations[:, 2] = shrink * equations[:, 2] - (1 - shrink) * equations[:, :2] @ centre
+    return equations
 
 
 def _in_convex(points2d, equations) -> np.ndarray:
