@@ -47,6 +47,7 @@ rule augment_sets:
         test_seed=AUGMENT["test_seed"],
         test_count=AUGMENT["test_count"],
         max_removed=AUGMENT["max_removed"],
+        min_score=AUGMENT["evolved_min_score"],
         points=AUGMENT["points"],
         seed=config["seed"],
     resources:

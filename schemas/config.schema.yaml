@@ -371,6 +371,15 @@ properties:
         description: >-
           The populations' crossovers also delete allowed part groups (evolution.deletions), so the
           evolved set holds shapes with parts missing, as the thesis's null groups make them.
+      evolved_min_score:
+        type: [number, "null"]
+        minimum: 0
+        maximum: 1
+        default: null
+        description: >-
+          The evolved set keeps only the ranked offspring whose whole shape scores at least this
+          for the population's category (the normalised score of genN/scores/ID.json, as partial
+          matching compares it with theta); null keeps every ranked offspring.
       library_seed:
         type: integer
         minimum: 0

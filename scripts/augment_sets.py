@@ -8,7 +8,8 @@ def job(smk, log):
 
     p = smk.params
     summary = write_sets(smk.wildcards.acat, smk.input.library, smk.input.evolution, smk.output,
-                         p.test_seed, p.test_count, p.max_removed, p.points, p.seed, log)
+                         p.test_seed, p.test_count, p.max_removed, p.points, p.seed, log,
+                         p.min_score)
     write_json(smk.output.summary, summary)
 
 

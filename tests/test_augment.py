@@ -10,7 +10,7 @@ import pytest
 from cli import run
 from fame.augment.classes import CLASSES, NO_CLASS, class_names, part_class, part_classes
 from fame.augment.clouds import cloud_set, read_set, write_set
-from fame.augment.experiment import CLASS_COLOURS, subset, summarise
+from fame.augment.experiment import CLASS_COLOURS, evolved_shapes, subset, summarise
 from fame.augment.partial import partial_shape
 from fame.functionality.search_space import shape_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
@@ -117,6 +117,34 @@ def test_partial_shapes_lose_whole_symmetry_groups(chairs):
         lost = [u for u in units if set(u) <= removed]
         assert 1 <= len(lost) <= 2 and sum(len(u) for u in lost) == len(removed)
         assert partial_shape(shape, seed).part_ids == part.part_ids
+
+
+def _evolution(tmp_path, shapes, chair_scores):
+    """An evolution folder with one generation whose ranked offspring have these chair scores."""
+    gen = tmp_path / "evolution" / "gen1"
+    entries = []
+    for rank, (shape, score) in enumerate(zip(shapes, chair_scores), 1):
+        save_shape(shape, gen / "offspring" / f"{shape.id}.json")
+        cats = {"chair": {"whole": score, "score": score}} if score is not None else {}
+        (gen / "scores").mkdir(parents=True, exist_ok=True)
+        (gen / "scores" / f"{shape.id}.json").write_text(json.dumps({"categories": cats}))
+        entries.append({"id": shape.id, "rank": rank})
+    (gen / "ranked.json").write_text(json.dumps({"shapes": entries}))
+    return gen.parent
+
+
+def test_evolved_set_keeps_offspring_that_score_as_the_category(chairs, tmp_path):
+    evo = _evolution(tmp_path, chairs, [0.95, 0.5, None, 0.9])
+    every, none_left = evolved_shapes(evo)
+    assert [s.id for s in every] == [s.id for s in chairs] and none_left == []
+    kept, dropped = evolved_shapes(evo, "chair", 0.9)
+    assert [s.id for s in kept] == [chairs[0].id, chairs[3].id]
+    assert dropped == [chairs[1].id, chairs[2].id]
+    with pytest.raises(FameError, match="scores at least 0.99 for chair"):
+        evolved_shapes(evo, "chair", 0.99)
+    (evo / "gen1" / "scores" / f"{chairs[0].id}.json").unlink()
+    with pytest.raises(FameError, match="category scores"):
+        evolved_shapes(evo, "chair", 0.9)
 
 
 def test_nested_subsets():

@@ -6,7 +6,9 @@ Per category (chairs, tables):
   (``results/library/CATEGORY``, library seed 0);
 * the **evolved set**: every ranked offspring (after the diversity selection)
   of all generations of a population evolved under the category's
-  functionality constraints, labels carried from the parents' parts;
+  functionality constraints, labels carried from the parents' parts (or only
+  those whose whole shape scores at least ``augment.evolved_min_score`` for
+  the category, :func:`evolved_shapes`);
 * the **test set**: library shapes of another seed with random parts removed
   (:mod:`fame.augment.partial`);
 * PointNet trained on the standard set alone and with 25, 50, 75 and 100% of
@@ -41,20 +43,67 @@ def fraction_name(fraction: float) -> str:
     return f"f{round(fraction * 100)}"
 
 
-def evolved_shapes(evolution_dir) -> list:
-    """The ranked offspring of every generation of an evolution folder, in rank order."""
+def evolved_shapes(evolution_dir, category=None, min_score=None) -> tuple:
+    """The ranked offspring of every generation of an evolution folder, in rank order.
+
+    Parameters
+    ----------
+    evolution_dir : str or os.PathLike
+        A population's evolution folder (``genN/ranked.json``, ``genN/offspring/``,
+        ``genN/scores/``).
+    category : str, optional
+        The category the offspring must function as, when ``min_score`` is given.
+    min_score : float, optional
+        Keep only the offspring whose whole shape scores at least this for
+        ``category`` (the normalised score of ``genN/scores/ID.json``, the one
+        partial matching compares with θ); ``None`` keeps every ranked offspring.
+
+    Returns
+    -------
+    kept : list of fame.shape.Shape
+    dropped : list of str
+        The ids of the ranked offspring left out, in rank order.
+
+    Raises
+    ------
+    FameError
+        If no offspring is ranked, or none is kept.
+    """
     from ..shape import load_shape
 
     evolution_dir = Path(evolution_dir)
     gens = sorted((p for p in evolution_dir.glob("gen*") if p.name[3:].isdigit()
                    and int(p.name[3:]) > 0), key=lambda p: int(p.name[3:]))
-    shapes = []
+    shapes, dropped = [], []
     for gen in gens:
         ranked = json.loads((gen / "ranked.json").read_text())
-        shapes += [load_shape(gen / "offspring" / f"{e['id']}.json") for e in ranked["shapes"]]
+        for e in ranked["shapes"]:
+            if min_score is not None and whole_score(gen, e["id"], category) < min_score:
+                dropped.append(e["id"])
+            else:
+                shapes.append(load_shape(gen / "offspring" / f"{e['id']}.json"))
     if not shapes:
-        raise FameError("the evolution ranked no offspring: nothing to augment with", evolution_dir)
-    return shapes
+        what = "ranked no offspring" if not dropped else (
+            f"ranked no offspring whose whole shape scores at least {min_score} for {category}")
+        raise FameError(f"the evolution {what}: nothing to augment with", evolution_dir)
+    return shapes, dropped
+
+
+def whole_score(gen_dir, shape_id: str, category: str) -> float:
+    """An offspring's whole-shape normalised score for ``category`` (0 if not scored).
+
+    Raises
+    ------
+    FameError
+        If the offspring's scores file is missing or unreadable.
+    """
+    path = Path(gen_dir) / "scores" / f"{shape_id}.json"
+    try:
+        scores = json.loads(path.read_text())["categories"]
+    except (OSError, ValueError, KeyError) as exc:
+        raise FameError(f"cannot read the offspring's category scores ({exc})", path) from exc
+    entry = scores.get(category)
+    return float(entry["whole"]) if entry else 0.0
 
 
 def test_shapes(category: str, seed: int, count: int, max_removed: int) -> list:
@@ -248,7 +297,8 @@ def segmentation_sheet(test_dir, test_set, models: dict, png, count: int = 6) ->
 
 
 def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: int,
-               test_count: int, max_removed: int, points: int, seed: int = 0, log=None) -> dict:
+               test_count: int, max_removed: int, points: int, seed: int = 0, log=None,
+               min_score=None) -> dict:
     """The three cloud sets of a category, and the partial test shapes as files.
 
     Parameters
@@ -257,17 +307,22 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
         Paths ``standard``, ``evolved``, ``test`` (``.npz``; the ``.h5``
         copies go beside them) and ``test_shapes`` (a folder).
 
+    min_score : float, optional
+        The evolved set's least whole-shape score for ``category`` (see
+        :func:`evolved_shapes`); ``None`` takes every ranked offspring.
+
     Returns
     -------
     dict
-        Shapes per set, and the removed parts of each test shape.
+        Shapes per set, the ranked offspring left out of the evolved set, and
+        the removed parts of each test shape.
     """
     from ..render import shape_files
     from ..shape import load_shape, save_shape
     from .clouds import cloud_set, write_set
 
     standard = [load_shape(f) for f in shape_files(library_dir)]
-    evolved = evolved_shapes(evolution_dir)
+    evolved, dropped = evolved_shapes(evolution_dir, category, min_score)
     tests = test_shapes(category, test_seed, test_count, max_removed)
     for shape in tests:
         save_shape(shape, Path(out["test_shapes"]) / f"{shape.id}.json")
@@ -276,10 +331,11 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
                                  ("test", tests, 200000)):
         write_set(cloud_set(shapes, category, points, seed + offset), out[name])
     summary = {"standard": len(standard), "evolved": len(evolved), "test": len(tests),
+               "evolved_min_score": min_score, "evolved_dropped": dropped,
                "removed": {s.id: s.meta["removed"] for s in tests}}
     if log:
-        log(f"{category}: {len(standard)} standard, {len(evolved)} evolved and {len(tests)} "
-            f"partial test shapes, {points} points each")
+        log(f"{category}: {len(standard)} standard, {len(evolved)} evolved ({len(dropped)} ranked "
+            f"offspring left out) and {len(tests)} partial test shapes, {points} points each")
     return summary
 
 
