@@ -97,10 +97,13 @@ def whole_score(gen_dir, shape_id: str, category: str) -> float:
     FameError
         If the offspring's scores file is missing or unreadable.
     """
-    path = Path(gen_dir) / "scores" / f"{shape_id}.json"
+    from ..evolution.offspring import paths
+    from ..schemas import read_json
+
+    path = paths(gen_dir, shape_id)["scores"]
     try:
-        scores = json.loads(path.read_text())["categories"]
-    except (OSError, ValueError, KeyError) as exc:
+        scores = read_json(path)["categories"]
+    except (FameError, KeyError, TypeError) as exc:
         raise FameError(f"cannot read the offspring's category scores ({exc})", path) from exc
     entry = scores.get(category)
     return float(entry["whole"]) if entry else 0.0
@@ -306,7 +309,6 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
     out : dict
         Paths ``standard``, ``evolved``, ``test`` (``.npz``; the ``.h5``
         copies go beside them) and ``test_shapes`` (a folder).
-
     min_score : float, optional
         The evolved set's least whole-shape score for ``category`` (see
         :func:`evolved_shapes`); ``None`` takes every ranked offspring.
