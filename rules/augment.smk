@@ -4,7 +4,9 @@
 # results/augment/CATEGORY/: evolution/ (the population's generations, as results/genN/),
 # standard/evolved/test .npz + .h5 (the cloud sets), test/ (the partial test shapes),
 # runs/fPCT_sSEED.pt + .json (one training each), baseline.pt and augmented.pt, and the
-# figures; results/augment/summary.json and accuracy.png gather them.
+# figures; results/augment/summary.json and accuracy.png gather them. With
+# augment.ceiling_copies, ceiling.npz (partial copies of the standard shapes) and
+# runs/ceiling_f100_sSEED add the ceiling.
 
 
 rule augment_evolution:
@@ -90,6 +92,47 @@ rule augment_train:
         "../scripts/augment_train.py"
 
 
+rule augment_ceiling_set:
+    input:
+        library=lambda wc: augment_checked(f"results/library/{wc.acat}"),
+    output:
+        ceiling="results/augment/{acat}/ceiling.npz",
+        h5="results/augment/{acat}/ceiling.h5",
+        summary="results/augment/{acat}/ceiling.json",
+    wildcard_constraints:
+        acat=alternatives(AUGMENT_CATEGORIES),
+    params:
+        copies=AUGMENT["ceiling_copies"],
+        max_removed=AUGMENT["max_removed"],
+        points=AUGMENT["points"],
+        seed=config["seed"],
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    log:
+        "logs/augment/{acat}/ceiling.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/augment_ceiling_set.py"
+
+
+# The ceiling's trainings: augment_train with the ceiling set in place of the evolved set, all of
+# it added (pct is 100).
+use rule augment_train as augment_ceiling_train with:
+    input:
+        standard="results/augment/{acat}/standard.npz",
+        evolved="results/augment/{acat}/ceiling.npz",
+        test="results/augment/{acat}/test.npz",
+    output:
+        model="results/augment/{acat}/runs/ceiling_f{pct}_s{tseed}.pt",
+        result="results/augment/{acat}/runs/ceiling_f{pct}_s{tseed}.json",
+    log:
+        "logs/augment/{acat}/ceiling_f{pct}_s{tseed}.log",
+    benchmark:
+        "benchmarks/augment/{acat}/ceiling_f{pct}_s{tseed}.tsv"
+
+
 rule augment_models:
     input:
         baseline=lambda wc: augment_run(wc.acat, AUGMENT["fractions"][0], AUGMENT["seeds"][0]),
@@ -145,6 +188,7 @@ rule augment_summary:
     input:
         runs=[augment_run(c, f, s).replace(".pt", ".json") for c in AUGMENT_CATEGORIES
               for f in AUGMENT["fractions"] for s in AUGMENT["seeds"]],
+        ceiling=augment_ceiling_results(),
     output:
         summary="results/augment/summary.json",
         plot=report("results/augment/accuracy.png", caption="../report/augment_accuracy.rst",

@@ -222,6 +222,14 @@ def augment_run(category, fraction, seed):
     return f"results/augment/{category}/runs/{fraction_name(fraction)}_s{seed}.pt"
 
 
+def augment_ceiling_results():
+    """The result files of the ceiling's trainings (none unless augment.ceiling_copies > 0)."""
+    if not AUGMENT["ceiling_copies"]:
+        return []
+    return expand("results/augment/{c}/runs/ceiling_f100_s{s}.json", c=AUGMENT_CATEGORIES,
+                  s=AUGMENT["seeds"])
+
+
 def augment_targets():
     """The experiment's summary, plot, kept models and figures."""
     per = expand("results/augment/{c}/{name}", c=AUGMENT_CATEGORIES,

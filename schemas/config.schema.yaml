@@ -402,6 +402,16 @@ properties:
         minimum: 1
         default: 2
         description: Most units (symmetry groups or lone parts) a test shape loses; at least one goes.
+      ceiling_copies:
+        type: integer
+        minimum: 0
+        default: 0
+        description: >-
+          When above 0, also train the ceiling once per seed: the standard set plus this many
+          partial copies of each of its shapes, parts removed as the test shapes' are
+          (results/augment/CATEGORY/ceiling.npz, runs/ceiling_f100_sSEED); summary.json gets
+          `ceiling` per category and accuracy.png a dashed line. It bounds what any added set can
+          gain, as it is the test set's own distribution. 0 trains no ceiling.
       points:
         type: integer
         minimum: 16

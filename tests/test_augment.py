@@ -11,7 +11,7 @@ from cli import run
 from fame.augment.classes import CLASSES, NO_CLASS, class_names, part_class, part_classes
 from fame.augment.clouds import cloud_set, read_set, write_set
 from fame.augment.experiment import CLASS_COLOURS, evolved_shapes, subset, summarise
-from fame.augment.partial import partial_shape
+from fame.augment.partial import partial_copies, partial_shape
 from fame.functionality.search_space import shape_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
 from fame.errors import FameError
@@ -119,6 +119,20 @@ def test_partial_shapes_lose_whole_symmetry_groups(chairs):
         assert partial_shape(shape, seed).part_ids == part.part_ids
 
 
+def test_partial_copies_differ_and_repeat(chairs):
+    copies = partial_copies(chairs, 3, 10 ** 9)
+    assert [c.id for c in copies[:len(chairs)]] == [f"{s.id}_partial0" for s in chairs]
+    assert len(copies) == 3 * len(chairs) and len({c.id for c in copies}) == len(copies)
+    for k in range(3):
+        for shape, copy in zip(chairs, copies[k * len(chairs):]):
+            assert copy.meta["source"] == shape.id and copy.meta["removed"]
+            assert set(copy.part_ids) < set(shape.part_ids)
+    # the three copies of a shape do not all lose the same parts, and a rerun repeats them
+    assert any(len({tuple(copies[k * len(chairs) + i].meta["removed"]) for k in range(3)}) > 1
+               for i in range(len(chairs)))
+    assert [c.part_ids for c in partial_copies(chairs, 3, 10 ** 9)] == [c.part_ids for c in copies]
+
+
 def _evolution(tmp_path, shapes, chair_scores):
     """An evolution folder with one generation whose ranked offspring have these chair scores."""
     gen = tmp_path / "evolution" / "gen1"
@@ -185,6 +199,18 @@ def test_summary_gives_mean_and_spread_per_fraction():
     assert s["fractions"] == [0, 1] and s["seeds"] == [0, 1]
     assert s["accuracy_mean"] == [0.75, 0.85] and s["accuracy_std"] == [0.05, 0.0]
     assert s["gain"] == pytest.approx(0.1)
+    assert "ceiling" not in s
+
+
+def test_summary_adds_the_ceiling_when_it_was_trained():
+    runs = [{"category": "chair", "fraction": f, "seed": 0, "accuracy": a, "iou": {"seat": a},
+             "evolved_shapes": int(f * 8), "standard_shapes": 30, "test_shapes": 40}
+            for f, a in [(0, 0.7), (1, 0.8)]]
+    ceiling = [{**runs[1], "seed": s, "accuracy": a, "evolved_shapes": 120}
+               for s, a in [(1, 0.96), (0, 0.9)]]
+    c = summarise(runs, ceiling)["categories"]["chair"]["ceiling"]
+    assert c == {"accuracy": [0.9, 0.96], "accuracy_mean": 0.93, "accuracy_std": 0.03,
+                 "shapes": 120}
 
 
 def test_export_train_and_segment_commands(chairs, tmp_path, capsys):

@@ -18,7 +18,7 @@ SMOKE = {
         "table": {"parents": ["table_0000", "table_0001", "desk_0000"],
                   "constraints": ["placement"], "generations": 1, "crossovers": 10},
     },
-    "test_count": 3, "points": 256, "fractions": [0, 1], "seeds": [0],
+    "test_count": 3, "points": 256, "fractions": [0, 1], "seeds": [0], "ceiling_copies": 2,
     "pointnet": {"steps": 5, "batch": 2, "points": 64, "encoder": [8, 16], "head": [16]},
 }
 
@@ -48,6 +48,12 @@ def test_the_smoke_experiment_runs_and_resumes(tmp_path):
         data = np.load(res / cat / "evolved.npz")
         assert data["points"].shape == (ranked, 256, 3)
         assert (res / cat / "evolved.h5").exists()
+        # the ceiling: two partial copies of each of the 3 standard shapes, trained once
+        ceiling = np.load(res / cat / "ceiling.npz")
+        assert ceiling["points"].shape == (6, 256, 3)
+        assert all(i.endswith(("_partial0", "_partial1")) for i in ceiling["shape_ids"])
+        assert s["ceiling"]["shapes"] == 6 and len(s["ceiling"]["accuracy"]) == 1
+        assert 0 <= s["ceiling"]["accuracy_mean"] <= 1
         base, aug = load_model(res / cat / "baseline.pt"), load_model(res / cat / "augmented.pt")
         assert base["training"]["shapes"] == 3 and aug["training"]["shapes"] == 3 + ranked
         for png in ("segmentations.png", "evolved.png", "test.png"):

@@ -13,7 +13,11 @@ Per category (chairs, tables):
   (:mod:`fame.augment.partial`);
 * PointNet trained on the standard set alone and with 25, 50, 75 and 100% of
   the evolved set added (nested subsets of one fixed shuffle), once per seed,
-  and its label accuracy on the partial test shapes.
+  and its label accuracy on the partial test shapes;
+* optionally (``augment.ceiling_copies``), the **ceiling**: PointNet trained on
+  the standard set plus partial copies of its own shapes, removed as the test
+  shapes' are (:func:`write_ceiling_set`). It is trained on the test set's own
+  distribution, so it bounds what any added set of shapes could gain.
 """
 
 from __future__ import annotations
@@ -29,6 +33,8 @@ from ..errors import FameError
 FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0)
 #: Seed of the one shuffle of the evolved set from which the nested subsets are taken.
 SUBSET_SEED = 0
+#: Removal seeds of the ceiling set's partial copies (far from ``test_seed * 100000 + i``).
+CEILING_SEED = 10 ** 9
 #: Colour of each segmentation class in the figures (the Okabe-Ito palette; a seat in the
 #: sitting label's colour, a back in leaning's, a leg in support's, a top in placement's).
 CLASS_COLOURS = {"back": (0.337, 0.706, 0.914), "seat": (0.902, 0.624, 0.0),
@@ -166,19 +172,21 @@ def train_run(standard, evolved, test, fraction: float, seed: int, settings, dev
     return model, result
 
 
-def summarise(runs) -> dict:
+def summarise(runs, ceiling_runs=()) -> dict:
     """``summary.json``: per category, the fractions and the mean and spread of accuracy.
 
     Parameters
     ----------
     runs : list of dict
         The results of :func:`train_run`.
+    ceiling_runs : list of dict, optional
+        The results of the ceiling's trainings (the standard set plus its
+        partial copies); a category with some gets ``ceiling``: its
+        ``accuracy`` per seed, ``accuracy_mean``, ``accuracy_std`` and
+        ``shapes`` (the partial copies added).
     """
-    cats = {}
-    for r in runs:
-        cats.setdefault(r["category"], []).append(r)
     out = {}
-    for cat, rows in sorted(cats.items()):
+    for cat, rows in sorted(_by_category(runs).items()):
         fractions = sorted({r["fraction"] for r in rows})
         seeds = sorted({r["seed"] for r in rows})
         acc = [[r["accuracy"] for r in rows if r["fraction"] == f] for f in fractions]
@@ -194,7 +202,20 @@ def summarise(runs) -> dict:
                     "test_shapes": rows[0]["test_shapes"],
                     "iou_mean": {f: _mean_iou([r for r in rows if r["fraction"] == f])
                                  for f in (fractions[0], fractions[-1])}}
+    for cat, rows in sorted(_by_category(ceiling_runs).items()):
+        if cat in out:
+            acc = [r["accuracy"] for r in sorted(rows, key=lambda r: r["seed"])]
+            out[cat]["ceiling"] = {"accuracy": acc, "accuracy_mean": round(float(np.mean(acc)), 4),
+                                   "accuracy_std": round(float(np.std(acc)), 4),
+                                   "shapes": rows[0]["evolved_shapes"]}
     return {"format": "fame-augment-summary/1", "categories": out}
+
+
+def _by_category(runs) -> dict:
+    cats = {}
+    for r in runs:
+        cats.setdefault(r["category"], []).append(r)
+    return cats
 
 
 def _mean_iou(rows) -> dict:
@@ -221,6 +242,12 @@ def plot_accuracy(summary: dict, png) -> None:
         ax.errorbar(x, 100 * mean, yerr=100 * std, marker="o", capsize=4, color="tab:blue")
         for f, accs in zip(x, s["accuracy"]):
             ax.scatter([f] * len(accs), 100 * np.array(accs), s=10, color="tab:gray", zorder=3)
+        if "ceiling" in s:
+            c = s["ceiling"]
+            ax.axhline(100 * c["accuracy_mean"], ls="--", color="tab:green",
+                       label=f"ceiling: standard + {c['shapes']} partial copies "
+                             f"({100 * c['accuracy_mean']:.1f})")
+            ax.legend(fontsize=8, loc="lower right")
         ax.set_xticks(x, [f"{v:.0f}%\n({n})" for v, n in zip(x, s["evolved_shapes"])])
         ax.set_xlabel("evolved shapes added (count)")
         ax.set_ylabel("label accuracy on partial test shapes (%)")
@@ -339,6 +366,37 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
         log(f"{category}: {len(standard)} standard, {len(evolved)} evolved ({len(dropped)} ranked "
             f"offspring left out) and {len(tests)} partial test shapes, {points} points each")
     return summary
+
+
+def write_ceiling_set(category: str, library_dir, out, copies: int, max_removed: int,
+                      points: int, seed: int = 0, log=None) -> dict:
+    """The ceiling's cloud set: ``copies`` partial copies of each standard shape.
+
+    The copies lose 1 to ``max_removed`` units as the test shapes do
+    (:func:`fame.augment.partial.partial_copies`, removal seeds from
+    :data:`CEILING_SEED`), so a network trained on the standard set plus them
+    has seen the test set's own distribution, though none of its shapes.
+
+    Returns
+    -------
+    dict
+        The number of partial copies and the removed parts of each.
+    """
+    from ..render import shape_files
+    from ..shape import load_shape
+    from .clouds import cloud_set, write_set
+    from .partial import partial_copies
+
+    if copies < 1:
+        raise FameError(f"the ceiling needs at least one partial copy per shape, not {copies}")
+    standard = [load_shape(f) for f in shape_files(library_dir)]
+    shapes = partial_copies(standard, copies, CEILING_SEED, max_removed)
+    write_set(cloud_set(shapes, category, points, seed + 300000), out)
+    if log:
+        log(f"{category}: ceiling set of {len(shapes)} partial copies of {len(standard)} "
+            f"standard shapes, {points} points each")
+    return {"shapes": len(shapes), "copies": copies,
+            "removed": {s.id: s.meta["removed"] for s in shapes}}
 
 
 def sets_gallery(cloud_path, shapes_dir, png, shown: int, what: str) -> int:
