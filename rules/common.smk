@@ -226,8 +226,8 @@ def augment_ceiling_results():
     """The result files of the ceiling's trainings (none unless augment.ceiling_copies > 0)."""
     if not AUGMENT["ceiling_copies"]:
         return []
-    return expand("results/augment/{c}/runs/ceiling_f100_s{s}.json", c=AUGMENT_CATEGORIES,
-                  s=AUGMENT["seeds"])
+    return expand("results/augment/{c}/runs/ceiling_{f}_s{s}.json", c=AUGMENT_CATEGORIES,
+                  f=fraction_name(1.0), s=AUGMENT["seeds"])
 
 
 def augment_targets():

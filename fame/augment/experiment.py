@@ -33,6 +33,8 @@ from ..errors import FameError
 FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0)
 #: Seed of the one shuffle of the evolved set from which the nested subsets are taken.
 SUBSET_SEED = 0
+#: Offset of each cloud set's sampling seed, so that no two sets share a point pattern.
+SAMPLING_OFFSETS = {"standard": 0, "evolved": 100000, "test": 200000, "ceiling": 300000}
 #: Removal seeds of the ceiling set's partial copies (far from ``test_seed * 100000 + i``).
 CEILING_SEED = 10 ** 9
 #: Colour of each segmentation class in the figures (the Okabe-Ito palette; a seat in the
@@ -113,6 +115,14 @@ def whole_score(gen_dir, shape_id: str, category: str) -> float:
         raise FameError(f"cannot read the offspring's category scores ({exc})", path) from exc
     entry = scores.get(category)
     return float(entry["whole"]) if entry else 0.0
+
+
+def standard_shapes(library_dir) -> list:
+    """The standard set: every shape of a category's library folder, in file order."""
+    from ..render import shape_files
+    from ..shape import load_shape
+
+    return [load_shape(f) for f in shape_files(library_dir)]
 
 
 def test_shapes(category: str, seed: int, count: int, max_removed: int) -> list:
@@ -346,19 +356,16 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
         Shapes per set, the ranked offspring left out of the evolved set, and
         the removed parts of each test shape.
     """
-    from ..render import shape_files
-    from ..shape import load_shape, save_shape
+    from ..shape import save_shape
     from .clouds import cloud_set, write_set
 
-    standard = [load_shape(f) for f in shape_files(library_dir)]
+    standard = standard_shapes(library_dir)
     evolved, dropped = evolved_shapes(evolution_dir, category, min_score)
     tests = test_shapes(category, test_seed, test_count, max_removed)
     for shape in tests:
         save_shape(shape, Path(out["test_shapes"]) / f"{shape.id}.json")
-    # distinct sampling seeds per set, so no two sets share a point pattern
-    for name, shapes, offset in (("standard", standard, 0), ("evolved", evolved, 100000),
-                                 ("test", tests, 200000)):
-        write_set(cloud_set(shapes, category, points, seed + offset), out[name])
+    for name, shapes in (("standard", standard), ("evolved", evolved), ("test", tests)):
+        write_set(cloud_set(shapes, category, points, seed + SAMPLING_OFFSETS[name]), out[name])
     summary = {"standard": len(standard), "evolved": len(evolved), "test": len(tests),
                "evolved_min_score": min_score, "evolved_dropped": dropped,
                "removed": {s.id: s.meta["removed"] for s in tests}}
@@ -382,16 +389,14 @@ def write_ceiling_set(category: str, library_dir, out, copies: int, max_removed:
     dict
         The number of partial copies and the removed parts of each.
     """
-    from ..render import shape_files
-    from ..shape import load_shape
     from .clouds import cloud_set, write_set
     from .partial import partial_copies
 
     if copies < 1:
         raise FameError(f"the ceiling needs at least one partial copy per shape, not {copies}")
-    standard = [load_shape(f) for f in shape_files(library_dir)]
+    standard = standard_shapes(library_dir)
     shapes = partial_copies(standard, copies, CEILING_SEED, max_removed)
-    write_set(cloud_set(shapes, category, points, seed + 300000), out)
+    write_set(cloud_set(shapes, category, points, seed + SAMPLING_OFFSETS["ceiling"]), out)
     if log:
         log(f"{category}: ceiling set of {len(shapes)} partial copies of {len(standard)} "
             f"standard shapes, {points} points each")
