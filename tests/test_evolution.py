@@ -8,7 +8,7 @@ from fame.evolution import crossover as X
 from fame.evolution.evolved import breaks_symmetry
 from fame.evolution.generation import reason_kind, varied_best
 from fame.evolution.selections import (check_selections, read_constraints, read_selection,
-                                       write_constraints)
+                                       stale_pick, write_constraints)
 from fame.evolution.pool import Group, labels_of, signature
 from fame.evolution.settings import constraints_schedule
 from fame.library import generate
@@ -55,7 +55,10 @@ def test_unconstrained_plan_draws_the_budget_and_composes_most(population):
     assert data["drawn"] == 40 and data["moves"] > 40
     assert len(shapes) >= 30
     ids = [c["id"] for c in data["candidates"]]
-    assert ids == [f"gen1_o{k:04d}" for k in range(40)]
+    tag = data["tag"]
+    assert len(tag) == 6 and data["digest"].startswith(tag)
+    assert ids == [f"gen1_{tag}_o{k:04d}" for k in range(40)]
+    assert all(s.id == cid for cid, s in shapes.items())
     sigs = [c["signature"] for c in data["candidates"] if c["status"] == "composed"]
     assert len(sigs) == len(set(sigs))
     for c in data["candidates"]:
@@ -65,6 +68,79 @@ def test_unconstrained_plan_draws_the_budget_and_composes_most(population):
     assert again == data  # the seed fixes every draw
     other, _ = X.plan(population, 1, [], 40, 1, 14)
     assert [c["move"] for c in other["candidates"]] != [c["move"] for c in data["candidates"]]
+    assert other["tag"] != tag  # another plan, other ids
+    remade, _ = X.plan(population, 1, [], 40, 0, 14, inputs="a parent was remade")
+    assert remade["candidates"][0]["move"] == data["candidates"][0]["move"]
+    assert remade["tag"] != tag
+
+
+def test_a_new_plan_moves_the_old_one_and_every_later_generation_away(tmp_path):
+    from fame.atomic import write_json
+    from fame.evolution import plans
+
+    root = tmp_path / "results"
+
+    def made(n, tag):  # a generation's folder as its jobs leave it
+        gen = root / f"gen{n}"
+        plans.adopt(gen, n, tag, tag * 2)
+        for sid in (f"gen{n}_{tag}_o0000", f"gen{n}_{tag}_o0001"):
+            write_json(gen / "records" / f"{sid}.json", {"id": sid})
+        write_json(gen / "candidates.json", {"tag": tag})
+
+    made(1, "aaaaaa"), made(2, "bbbbbb"), made(3, "cccccc")
+    write_json(root / "evolved" / "ranked.json", {})
+    assert plans.adopt(root / "gen2", 2, "bbbbbb", "bbbbbb" * 2) == []  # the same plan: kept
+    assert (root / "gen3" / "candidates.json").is_file()
+    moved = plans.adopt(root / "gen2", 2, "dddddd", "dddddd" * 2)
+    assert moved == ["gen3", "gen2"]
+    assert sorted(p.name for p in (root / "gen2").iterdir()) == ["plan.json"]
+    assert not (root / "gen3").exists() and not (root / "evolved").exists()
+    assert (root / "replaced" / "gen2_bbbbbb" / "records" / "gen2_bbbbbb_o0001.json").is_file()
+    assert (root / "replaced" / "gen3_cccccc" / "candidates.json").is_file()
+    assert (root / "gen1" / "candidates.json").is_file()  # earlier generations untouched
+    assert plans.id_generation("gen2_dddddd_o0001") == 2
+    assert plans.id_generation("gen2_o0001") is None and plans.id_generation("chair_0000") is None
+
+
+def test_a_crash_while_moving_leaves_whole_folders_and_the_next_run_finishes(tmp_path,
+                                                                             monkeypatch):
+    import os
+
+    from fame.atomic import write_json
+    from fame.evolution import plans
+
+    root = tmp_path / "results"
+    for n, tag in ((2, "bbbbbb"), (3, "cccccc")):
+        plans.adopt(root / f"gen{n}", n, tag, tag * 2)
+        write_json(root / f"gen{n}" / "records" / f"gen{n}_{tag}_o0000.json", {})
+    real, calls = os.replace, []
+
+    def dying(src, dst):  # the process dies after the first folder moved
+        calls.append(src)
+        if len(calls) > 1:
+            raise KeyboardInterrupt
+        return real(src, dst)
+    monkeypatch.setattr(os, "replace", dying)
+    with pytest.raises(KeyboardInterrupt):
+        plans.adopt(root / "gen2", 2, "dddddd", "dddddd" * 2)
+    monkeypatch.setattr(os, "replace", real)
+    # generation 3 (the later one) went first; generation 2 still holds its old plan, whole
+    assert not (root / "gen3").exists()
+    assert plans.marker(root / "gen2")["tag"] == "bbbbbb"
+    assert (root / "gen2" / "records" / "gen2_bbbbbb_o0000.json").is_file()
+    assert plans.adopt(root / "gen2", 2, "dddddd", "dddddd" * 2) == ["gen2"]
+    assert sorted(p.name for p in (root / "gen2").iterdir()) == ["plan.json"]
+
+
+def test_a_tag_that_names_another_plan_in_the_folder_is_lengthened(tmp_path):
+    from fame.evolution import plans
+
+    gen = tmp_path / "gen2"
+    digest = "ab" * 32
+    assert plans.choose_tag(digest, gen) == "ababab"
+    plans.adopt(gen, 2, "ababab", "ab" * 30 + "cdcd")  # another plan with the same short tag
+    assert plans.choose_tag(digest, gen) == "abababababab"
+    assert plans.id_generation(plans.offspring_id(2, "abababababab", 3)) == 2
 
 
 def test_offspring_carry_labels_and_sources_of_their_parents(population):
@@ -199,12 +275,19 @@ def test_constraint_schedule():
 
 def test_selection_files_are_checked(tmp_path):
     f = tmp_path / "gen1.txt"
-    f.write_text("gen1_o0003\n# a comment\ngen1_o0007  # why\n\n")
-    assert read_selection(f, 1) == ["gen1_o0003", "gen1_o0007"]
+    f.write_text("gen1_0a0b0c_o0003\n# a comment\ngen1_0a0b0c_o0007  # why\n\n")
+    assert read_selection(f, 1) == ["gen1_0a0b0c_o0003", "gen1_0a0b0c_o0007"]
     with pytest.raises(FameError, match="not a shape of generation 2"):
         read_selection(f, 2)
-    with pytest.raises(FameError, match="no offspring 'gen1_o0007'"):
-        read_selection(f, 1, known={"gen1_o0003"})
+    with pytest.raises(FameError, match="no offspring 'gen1_0a0b0c_o0007'"):
+        read_selection(f, 1, known={"gen1_0a0b0c_o0003"})
+    assert stale_pick(f, 1, "0a0b0c") is None and stale_pick(f, 1, "ffffff") == "0a0b0c"
+    f.write_text("gen1_0a0b0c_o0003\ngen1_0a0b0c_o0003\n")
+    with pytest.raises(FameError, match="named twice"):
+        read_selection(f, 1)
+    f.write_text("gen1_o0003\n")  # an id without its plan tag
+    with pytest.raises(FameError, match="not a shape of generation 1"):
+        read_selection(f, 1)
     f.write_text("\n# nothing\n")
     with pytest.raises(FameError, match="names no shape"):
         read_selection(f, 1)

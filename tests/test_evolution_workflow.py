@@ -238,3 +238,115 @@ def test_a_bad_selection_or_constraints_file_is_refused(tmp_path, name, text, me
     assert run.returncode != 0
     assert message in run.stderr + run.stdout
 
+
+
+# ------------------------------------------------------------------ one plan, one folder
+def shape_digests(res):
+    """Offspring id -> digest of its mesh, over every generation's folder and replaced/."""
+    import hashlib
+
+    out = {}
+    for ply in res.rglob("*.ply"):
+        if ply.parent.name in ("offspring", "rejected") and not ply.name.endswith(".points.ply"):
+            out.setdefault(ply.stem, set()).add(hashlib.sha256(ply.read_bytes()).hexdigest())
+    return out
+
+
+def assert_one_plan(gen_dir):
+    """Every file under a generation's folder belongs to the plan its candidates.json lists."""
+    cands = read(gen_dir / "candidates.json")
+    tag, ids = cands["tag"], {c["id"] for c in cands["shapes"]}
+    valid = {c["id"] for c in cands["shapes"] if c["status"] in ("ranked", "not_diverse")}
+    composed = {c["id"] for c in cands["shapes"] if c.get("validity")}
+    assert read(gen_dir / "plan.json")["tag"] == tag
+    assert read(gen_dir / "crossover.json")["tag"] == tag
+    assert read(gen_dir / "selected.json")["tag"] == tag
+    assert set(read(gen_dir / "selected.json")["ids"]) <= valid
+    assert {e["id"] for e in read(gen_dir / "ranked.json")["shapes"]} <= valid
+    plan_shards = read(gen_dir / "crossover.json")["shards"]
+    for path in gen_dir.rglob("*"):
+        if path.is_dir():
+            continue
+        rel = path.relative_to(gen_dir)
+        sid = path.name.split(".")[0]
+        if len(rel.parts) == 1:
+            assert rel.name in ("plan.json", "crossover.json", "candidates.json", "diverse.json",
+                                "ranked.json", "selected.json", "gallery.png"), rel
+        elif rel.parts[0] == "shards":
+            k = int(sid)
+            assert k < len(plan_shards), rel
+            assert [r["id"] for r in read(path)["records"]] == plan_shards[k]
+        elif rel.parts[0] in ("offspring", "scores", "lfd", "thumbs"):
+            assert sid in valid, rel
+        elif rel.parts[0] == "rejected":
+            assert sid in composed - valid, rel
+        else:
+            assert rel.parts[0] == "records" and sid in composed, rel
+    return tag, ids, valid
+
+
+def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
+    res = workdir / "results"
+    write_config(workdir, generations=3)
+    run = snakemake(workdir, *targets(3))
+    assert run.returncode == 0, run.stderr[-3000:]
+    first = {n: assert_one_plan(res / f"gen{n}") for n in (1, 2, 3)}
+    before = shape_digests(res)
+    gen1_files = mtimes(res / "gen1")
+
+    def pick_again(*taken):  # two parents, a pair not taken before
+        from itertools import combinations
+
+        pick = next(list(c) for c in combinations(sorted(first[1][2]), 2)
+                    if set(c) not in [set(t) for t in taken])
+        (workdir / "selections").mkdir(exist_ok=True)
+        (workdir / "selections" / "gen1.txt").write_text("\n".join(pick) + "\n")
+        return pick
+
+    # A new pick of generation 1, and a hard kill while generation 2's new plan is being made.
+    ranked_pick = read(res / "gen1" / "selected.json")["ids"]
+    pick = pick_again(ranked_pick)
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
+           "--directory", str(workdir), "--configfile", str(workdir / "config.yaml"),
+           "--cores", "2", *targets(3)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    old_tag = first[2][0]
+    deadline = time.time() + 600
+    while time.time() < deadline:
+        marker = res / "gen2" / "plan.json"
+        if marker.is_file() and read(marker)["tag"] != old_tag and list(
+                (res / "gen2" / "records").glob("*.json")):
+            break
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert not (res / "gen3").exists()  # made from the old generation 2: moved away first
+    assert read(res / "replaced" / f"gen2_{old_tag}" / "candidates.json")["tag"] == old_tag
+    assert snakemake(workdir, "--unlock").returncode == 0
+    run = snakemake(workdir, *targets(3), "--rerun-incomplete")
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert read(res / "gen1" / "selected.json")["ids"] == pick
+    assert {k: v for k, v in mtimes(res / "gen1").items() if k != "selected.json"} == {
+        k: v for k, v in gen1_files.items() if k != "selected.json"}
+    second = {n: assert_one_plan(res / f"gen{n}") for n in (2, 3)}
+    assert read(res / "gen2" / "crossover.json")["selected"] == pick
+
+    # Once more, without a kill: another pick re-plans generations 2 and 3 again.
+    pick_again(ranked_pick, pick)
+    run = snakemake(workdir, *targets(3))
+    assert run.returncode == 0, run.stderr[-3000:]
+    third = {n: assert_one_plan(res / f"gen{n}") for n in (2, 3)}
+    for n in (2, 3):
+        tags = {first[n][0], second[n][0], third[n][0]}
+        assert len(tags) == 3, tags  # three plans, three tags, so no id is used twice
+        assert not first[n][1] & second[n][1] and not second[n][1] & third[n][1]
+    union = {e["id"] for e in read(res / "evolved" / "ranked.json")["shapes"]}
+    assert union <= first[1][2] | third[2][2] | third[3][2]
+    assert not [p for p in res.rglob("*") if p.name.endswith((".tmp", ".removing"))]
+    after = shape_digests(res)
+    assert all(len(d) == 1 for d in after.values())  # no id names two shapes
+    assert all(after[sid] == d for sid, d in before.items())  # the old ones kept their shapes
+    for n in (2, 3):  # the replaced plans are kept for audit, whole
+        for tag in (first[n][0], second[n][0]):
+            assert read(res / "replaced" / f"gen{n}_{tag}" / "plan.json")["tag"] == tag

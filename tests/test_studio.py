@@ -2,12 +2,14 @@
 files it writes and refuses to write, a generation run through Snakemake, and the pages in a
 real headless Chromium (skipped, with the reason, where Chromium is not installed)."""
 
+import base64
 import io
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from PIL import Image
 
 from fame.evolution.selections import read_constraints, read_selection
 from fame.studio import browser
@@ -103,6 +105,96 @@ def test_lineage_joins_each_offspring_to_its_parents(evolved):
     assert {e["to"] for e in tree["edges"]} == set(valid_ids(evolved))
 
 
+def test_pictures_and_models_carry_a_validator_that_changes_with_the_file(project):
+    client = app_of(project)
+    entry = client.get("/api/generation/1").get_json()["offspring"][0]
+    url = entry["thumbnail"]
+    assert "?v=" in url
+    first = client.get(url)
+    assert first.status_code == 200 and first.headers["Cache-Control"] == "no-cache"
+    tag = first.headers["ETag"]
+    assert client.get(url, headers={"If-None-Match": tag}).status_code == 304
+    png = project / "results/gen1/thumbs" / f"{entry['id']}.png"
+    png.write_bytes(client.get("/thumb/0/chair_0000.png").data)  # the file changes
+    after = client.get("/api/generation/1").get_json()["offspring"][0]["thumbnail"]
+    assert after != url
+    again = client.get(after, headers={"If-None-Match": tag})
+    assert again.status_code == 200 and again.data == png.read_bytes()
+    model = client.get("/api/shape/" + entry["id"]).get_json()["model"]
+    glb = client.get(model)
+    assert glb.status_code == 200 and glb.headers["ETag"]
+    assert client.get(model, headers={"If-None-Match": glb.headers["ETag"]}).status_code == 304
+
+
+def test_pages_say_what_scores_count_why_shapes_are_ticked_and_what_was_dropped(evolved):
+    client = app_of(evolved)
+    cands = read(evolved / "results/gen1/candidates.json")
+    view = client.get("/api/generation/1").get_json()
+    assert view["tag"] == cands["tag"] and "best ranked shape of each category" in view[
+        "selected_why"]
+    dropped = [c for c in cands["shapes"] if c["status"] == "dropped"]
+    assert [d["id"] for d in view["dropped"]] == [c["id"] for c in dropped]
+    assert [d["reason"] for d in view["dropped"]] == [c["reason"] for c in dropped]
+    assert view["next_constraints"] == {
+        "labels": [], "from": "the config's evolution.constraints for generation 2 (none "
+                              "saved for it)"}
+    # a dropped candidate has a page that says why, with its shape where it was composed
+    for c in dropped:
+        info = client.get(f"/api/shape/{c['id']}").get_json()
+        assert info["status"] == "dropped" and info["reason"] == c["reason"]
+        assert (info["model"] is not None) == bool(c.get("validity"))
+        assert client.get(f"/shape/{c['id']}").status_code == 200
+    thumb = client.get(f"/thumb/1/{dropped[0]['id']}.png")
+    assert thumb.status_code == 404 and "was dropped" in thumb.get_json()["error"]
+    # the scores say which categories s_p and s_m count
+    sid = read(evolved / "results/gen1/ranked.json")["shapes"][0]["id"]
+    info = client.get(f"/api/shape/{sid}").get_json()
+    scores = read(evolved / "results/gen1/scores" / f"{sid}.json")
+    assert info["relevant"] == sorted(scores["relevant"])
+    counted = [s["score"] for s in info["scores"] if s["counted"]]
+    assert info["s_p"] == max(counted)
+    assert info["s_m"] == sum(x >= info["theta"] for x in counted)
+    for s in info["scores"]:
+        assert (s["why"] is not None) == (not s["space_free"])
+    parts = {p["id"]: p for p in info["parts"]}
+    assert all(p["source"]["shape"] in info["lineage"]["parents"] for p in parts.values())
+
+
+def test_a_blocked_space_names_the_parts_that_block_it(evolved):
+    from fame.functionality.matching import match_shape, scores_artefact
+    from fame.functionality.properties import ShapeProperties
+    from fame.functionality.scoring import load_models
+    from fame.preprocess import PreprocessParams, contacts, sample
+    from fame.contacts import relation_graph
+    from fame.shape import load_shape
+
+    models = load_models(evolved / "results/models")
+    gen = evolved / "results/gen1"
+    found = []
+    for sid in valid_ids(evolved):
+        data = read(gen / "scores" / f"{sid}.json")
+        for cat, s in data["categories"].items():
+            if not s["space_free"]:
+                found.append((sid, cat, s))
+    assert found, "no offspring of the fixture has a blocked space"
+    sid, cat, s = found[0]
+    assert s["score"] == 0 and s["space_blocked_by"]
+    shape = load_shape(gen / "offspring" / f"{sid}.json")
+    assert set(s["space_blocked_by"]) <= set(shape.part_ids)
+    # the same parts when matched again from the shape alone
+    params = PreprocessParams(contact_samples=5000)
+    cloud = sample(shape, params)
+    graph = relation_graph(contacts(shape, params))
+    result, ps = match_shape(shape, ShapeProperties.from_cloud(cloud), graph, models,
+                             data_method(gen, sid), 2, 3)
+    again = scores_artefact(ps, result)["categories"][cat]
+    assert again.get("space_blocked_by") == s["space_blocked_by"]
+
+
+def data_method(gen, sid):
+    return read(gen / "scores" / f"{sid}.json")["method"]
+
+
 def test_selection_writes_the_picks_and_the_next_constraints(project):
     client = app_of(project)
     pick = valid_ids(project)[:2]
@@ -113,7 +205,8 @@ def test_selection_writes_the_picks_and_the_next_constraints(project):
     assert read_constraints(project / "selections/gen2.constraints.txt") == ["placement",
                                                                             "support"]
     view = client.get("/api/generation/1").get_json()
-    assert view["selection_file"] == pick and view["next_constraints"] == ["placement", "support"]
+    assert view["selection_file"] == pick and view["next_constraints"] == {
+        "labels": ["placement", "support"], "from": "saved in selections/gen2.constraints.txt"}
     # an empty constraint list is written too: generation 2 is then unconstrained
     client.post("/api/generation/1/selection", json={"ids": pick, "constraints": []})
     assert read_constraints(project / "selections/gen2.constraints.txt") == []
@@ -129,7 +222,10 @@ BAD_REQUESTS = [
     ("get", "/api/generation/7", None, 404),
     ("get", "/generation/7", None, 404),
     ("get", "/static/../config.yaml", None, 404),
-    ("post", "/api/generation/1/selection", {"ids": ["gen1_o9999"]}, 404),
+    ("post", "/api/generation/1/selection", {"ids": ["gen1_o9999"]}, 400),
+    ("post", "/api/generation/1/selection", {"ids": ["gen1_TAG_o9999"]}, 404),
+    ("post", "/api/generation/1/selection", {"ids": ["DROPPED"]}, 404),
+    ("post", "/api/generation/1/selection", {"ids": ["VALID", "VALID"]}, 400),
     ("post", "/api/generation/1/selection", {"ids": ["chair_0000"]}, 400),
     ("post", "/api/generation/1/selection", {"ids": []}, 400),
     ("post", "/api/generation/1/selection", {"ids": "gen1_o0001"}, 400),
@@ -138,6 +234,7 @@ BAD_REQUESTS = [
     ("post", "/api/generation/1/selection", {"ids": "VALID", "constraints": "sitting"}, 400),
     ("post", "/api/generation/1/selection", {"ids": "VALID", "constraints": [3]}, 400),
     ("post", "/api/generation/1/selection", "not json", 415),
+    ("post", "/api/generation/1/selection", {"ids": ["x" * 2_000_000]}, 413),
     ("post", "/api/generation/1/selection", [1, 2], 400),
     ("post", "/api/run", {"generation": 5}, 400),
     ("post", "/api/run", {"generation": "2"}, 400),
@@ -149,16 +246,23 @@ BAD_REQUESTS = [
 def test_bad_requests_get_a_clear_4xx_and_change_nothing(project):
     client = app_of(project)
     valid = valid_ids(project)[:1]
+    cands = read(project / "results/gen1/candidates.json")
+    dropped = next(c["id"] for c in cands["shapes"] if c["status"] == "dropped")
+    names = {"VALID": valid[0], "DROPPED": dropped}
     before = mtimes(project)
     for method, url, body, status in BAD_REQUESTS:
         if isinstance(body, dict) and body.get("ids") == "VALID":
             body = {**body, "ids": valid}
+        elif isinstance(body, dict) and isinstance(body.get("ids"), list):
+            body = {**body, "ids": [names.get(i, i.replace("TAG", cands["tag"]))
+                                    for i in body["ids"]]}
         if isinstance(body, str):
             resp = client.post(url, data=body, content_type="text/plain")
         else:
             resp = getattr(client, method)(url, **({} if body is None else {"json": body}))
-        assert resp.status_code == status, (method, url, body, resp.get_json())
+        assert resp.status_code == status, (method, url, str(body)[:200], resp.get_json())
         assert resp.is_json and resp.get_json()["error"], (url, resp.data[:200])
+        assert "/tmp" not in resp.get_json()["error"] and ".tmp" not in resp.get_json()["error"]
     assert mtimes(project) == before
     assert not (project / "selections").exists()
 
@@ -195,6 +299,44 @@ def test_a_run_makes_the_next_generation_with_the_picks_and_constraints(project)
 # ------------------------------------------------------------------ in a real browser
 needs_browser = pytest.mark.skipif(browser.missing() is not None,
                                    reason=f"no headless browser: {browser.missing()}")
+
+
+#: In the page: every offspring picture as the browser shows it, redrawn as PNG.
+THUMBNAIL_PIXELS = """
+return [...document.querySelectorAll('.card img')].map((img) => {
+  const c = document.createElement('canvas');
+  c.width = img.naturalWidth; c.height = img.naturalHeight;
+  c.getContext('2d').drawImage(img, 0, 0);
+  return {id: img.alt, png: c.toDataURL('image/png')};
+});"""
+
+
+def wait_for(condition, timeout=30.0):
+    end = time.time() + timeout
+    while time.time() < end:
+        if condition():
+            return
+        time.sleep(0.05)
+    raise AssertionError("the page did not change in time")
+
+
+def run_from_page(web):
+    """Click Run on a generation page and follow the progress bar to the end; its values."""
+    from selenium.webdriver.common.by import By
+
+    d = web.driver
+    d.find_element(By.ID, "run").click()
+    seen = []
+    for _ in range(1200):
+        bar = d.find_element(By.ID, "progress")
+        seen.append((bar.get_attribute("value"), bar.get_attribute("max")))
+        if d.find_elements(By.ID, "next-link"):
+            break
+        state = d.find_element(By.ID, "run-state").text
+        assert "failed" not in state, d.find_element(By.ID, "log").text
+        time.sleep(0.5)
+    assert d.find_elements(By.ID, "next-link"), seen[-3:]
+    return seen
 
 
 @needs_browser
@@ -236,21 +378,52 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         assert len(d.find_elements(By.CSS_SELECTOR, "#tree .node")) == 4 + len(valid_ids(project))
 
         web.open(f"{url}/generation/1")
-        d.find_element(By.ID, "run").click()
-        seen = []
-        for _ in range(1200):
-            bar = d.find_element(By.ID, "progress")
-            seen.append((bar.get_attribute("value"), bar.get_attribute("max")))
-            if d.find_elements(By.ID, "next-link"):
-                break
-            state = d.find_element(By.ID, "run-state").text
-            assert "failed" not in state, d.find_element(By.ID, "log").text
-            time.sleep(0.5)
-        assert d.find_elements(By.ID, "next-link"), seen[-3:]
-        assert any(v != "0" and v != t for v, t in seen), "no progress was shown on the way"
+        seen = run_from_page(web)
+        values = [int(v) for v, _ in seen]
+        assert any(0 < v < 1000 for v in values), "no progress was shown on the way"
+        assert values == sorted(values), "the progress bar went back"
         bar = d.find_element(By.ID, "progress")
-        assert bar.get_attribute("value") == bar.get_attribute("max") != "1"
+        assert bar.get_attribute("value") == bar.get_attribute("max") == "1000"
         assert read(project / "results/gen2/crossover.json")["selected"] == want
+        old = read(project / "results/gen2/candidates.json")
+
+        # Pick two others, save (the page updates at once), and run generation 2 again.
+        web.open(f"{url}/generation/1")
+        for box in d.find_elements(By.CSS_SELECTOR, ".pick-box:checked"):
+            box.click()
+        boxes = d.find_elements(By.CSS_SELECTOR, ".pick-box")
+        boxes[1].click()
+        boxes[2].click()
+        again = [boxes[1].get_attribute("data-id"), boxes[2].get_attribute("data-id")]
+        d.find_element(By.ID, "save").click()
+        wait_for(lambda: "your picks" in d.find_element(By.ID, "pick-note").text)
+        assert "have not been run yet" in d.find_element(By.ID, "pick-note").text
+        run_from_page(web)
+        new = read(project / "results/gen2/candidates.json")
+        assert new["tag"] != old["tag"] and read(
+            project / "results/gen2/crossover.json")["selected"] == again
+        web.open(f"{url}/generation/2")
+        shown = d.execute_script(THUMBNAIL_PIXELS)
+        current = valid_ids(project, 2)
+        assert sorted(x["id"] for x in shown) == sorted(current) and shown
+        for x in shown:  # every picture shown is the file on disk, not an old one
+            disk = np.asarray(Image.open(project / "results/gen2/thumbs" / f"{x['id']}.png")
+                              .convert("RGBA"))
+            seen_px = np.asarray(Image.open(io.BytesIO(base64.b64decode(x["png"].split(",")[1])))
+                                 .convert("RGBA"))
+            assert seen_px.shape == disk.shape and np.abs(
+                seen_px.astype(int) - disk).max() <= 2, x["id"]
+        web.screenshot(tmp_path / "generation2.png")
+        d.find_element(By.CSS_SELECTOR, "#dropped summary").click()
+        rows = d.find_elements(By.CSS_SELECTOR, "#dropped tbody tr")
+        assert len(rows) == sum(c["status"] == "dropped" for c in new["shapes"])
+        gone = next(c["id"] for c in new["shapes"] if c["status"] == "dropped")
+        web.open(f"{url}/shape/{gone}")
+        assert "was dropped" in d.find_element(By.ID, "status").text
+        web.screenshot(tmp_path / "dropped.png")
+        stale = old["shapes"][0]["id"]  # an id of the replaced plan
+        d.get(f"{url}/shape/{stale}")
+        assert "which another plan replaced" in d.page_source
     with capsys.disabled():
         print(f"\nstudio in Chromium: generation page ({len(want)} picked of "
               f"{len(valid_ids(project))}) ready in {ms:.0f} ms, shape page {shape_ms:.0f} ms, "

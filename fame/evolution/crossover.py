@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import FameError
+from .plans import TAG_DIGITS, offspring_id, plan_digest
 from .pool import allowed_outgoing, evolution_groups, labels_of, signature
 
 #: Share of an inserted group's box that the target's parts may fill before the
@@ -43,7 +44,7 @@ TAKEN = 0.5
 #: Grid points per axis of the place-taken test.
 GRID = 6
 #: Plan format.
-FORMAT = "fame-crossover/1"
+FORMAT = "fame-crossover/2"
 
 
 @dataclass
@@ -70,9 +71,23 @@ class Member:
         return cls(shape, contacts, evolution_groups(shape, groups, max_added))
 
 
-def offspring_id(generation: int, k: int) -> str:
-    """The id of candidate ``k`` of a generation, e.g. ``gen2_o0013``."""
-    return f"gen{generation}_o{k:04d}"
+#: The tag of a plan's ids while it is composed (no plan tag is this word).
+PROVISIONAL = "plan"
+
+
+def retag(data: dict, shapes: dict, tag: str) -> None:
+    """Give a plan's candidates (and its composed ``shapes``) the ids of plan ``tag``, in place."""
+    generation = data["generation"]
+    old = f"gen{generation}_{data['tag']}_o"
+    new = f"gen{generation}_{tag}_o"
+    for c in data["candidates"]:
+        c["id"] = c["id"].replace(old, new)
+        if c.get("reason"):
+            c["reason"] = c["reason"].replace(old, new)
+    for shape in shapes.values():
+        shape.id = shape.id.replace(old, new)
+    shapes.update({k.replace(old, new): shapes.pop(k) for k in list(shapes)})
+    data["tag"] = tag
 
 
 # ------------------------------------------------------------------ moves
@@ -340,7 +355,7 @@ def _add_label(builder, label, partner, pool, population, rng) -> None:
 
 # ------------------------------------------------------------------ the plan
 def plan(population: dict, generation: int, required, budget: int, seed: int,
-         max_units: int, log=None, deletions: bool = False):
+         max_units: int, log=None, deletions: bool = False, inputs: str = ""):
     """The crossover plan of one generation and its composed offspring.
 
     Parameters
@@ -358,12 +373,17 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         Most units (symmetry groups and lone parts) an offspring may have.
     deletions : bool
         Also exchange allowed groups for the null group, that is delete them.
+    inputs : str
+        A digest of the population's artefacts (``selected.json`` holds one per
+        shape); it enters the plan's digest, so a remade parent makes another plan.
 
     Returns
     -------
     data : dict
         The plan (``candidates`` with their steps, status and reason, the pool
-        and move counts, a ``message`` when the constraints cannot be met).
+        and move counts, a ``message`` when the constraints cannot be met), its
+        ``digest`` and ``tag`` (:mod:`fame.evolution.plans`): the candidates'
+        ids are ``genN_TAG_oNNNN``.
     shapes : dict
         Candidate id -> composed :class:`fame.shape.Shape` of the kept ones.
     """
@@ -383,7 +403,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     seen = {signature(m.shape): sid for sid, m in population.items()}
     candidates, shapes = [], {}
     for k, move in enumerate(drawn):
-        cid = offspring_id(generation, k)
+        cid = offspring_id(generation, PROVISIONAL, k)
         entry = {"id": cid, "target": move["target"], "partner": move["partner"],
                  "move": {"operation": move["operation"], "outgoing": move["outgoing"],
                           "incoming": move["incoming"]}}
@@ -419,6 +439,9 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
                                  "parts": len(m.shape.parts)}
                            for sid, m in sorted(population.items())},
             "pool": len(pool) + 1, "message": message, "candidates": candidates}
+    data["digest"] = plan_digest(data, inputs)
+    data["tag"] = PROVISIONAL
+    retag(data, shapes, data["digest"][:TAG_DIGITS])
     return data, shapes
 
 

@@ -107,7 +107,7 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
     for e in candidates:
         statuses[e["status"]] = statuses.get(e["status"], 0) + 1
     summary = {"format": "fame-candidates/1", "generation": plan["generation"],
-               "constraints": plan["constraints"], "message": plan["message"],
+               "tag": plan["tag"], "constraints": plan["constraints"], "message": plan["message"],
                "moves": plan["moves"], "candidates": len(candidates), "statuses": statuses,
                "reasons": dict(sorted(counts.items())), "offspring": len(valid),
                "shapes": candidates}
@@ -136,7 +136,7 @@ def varied_best(entries, keep: int) -> list:
 
 
 def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: int,
-           selection=None) -> dict:
+           selection=None, tag=None) -> dict:
     """The ``selected.json`` of a generation: the next generation's parents.
 
     Parameters
@@ -151,13 +151,22 @@ def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: i
         Parents taken from the ranking when the user has not chosen
         (:func:`varied_best`).
     selection : path, optional
-        The user's ``selections/genN.txt``.
+        The user's ``selections/genN.txt``; one wholly of another plan of the
+        generation than ``tag`` is not used, and ``stale_selection`` says so.
+    tag : str, optional
+        The generation's plan tag.
     """
     from .offspring import digest
     from .population import member_files
 
-    from .selections import read_selection
+    from .selections import read_selection, stale_pick
 
+    stale = stale_pick(selection, generation, tag) if selection is not None else None
+    if stale:
+        stale = (f"selections/{Path(selection).name} names shapes of plan {stale} of generation "
+                 f"{generation}, which is now plan {tag}; it is not used (pick again)")
+        print(f"fame: {stale}")
+        selection = None
     if selection is not None:
         ids, by = read_selection(selection, generation, set(candidates)), "user"
     elif generation == 0:
@@ -171,5 +180,10 @@ def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: i
         shapes.append({"id": sid, "path": str(shape_paths[sid]),
                        "digest": digest([files["shape"], mesh, files["contacts"],
                                          files["groups"], files["labels"]])})
-    return {"format": "fame-selected/1", "generation": generation, "by": by,
-            "keep": keep, "ids": ids, "shapes": shapes}
+    out = {"format": "fame-selected/1", "generation": generation, "by": by,
+           "keep": keep, "ids": ids, "shapes": shapes}
+    if tag is not None:
+        out["tag"] = tag
+    if stale:
+        out["stale_selection"] = stale
+    return out

@@ -63,12 +63,6 @@ def carried_labels(shape) -> dict:
             "labels": {str(p.id): p.label for p in shape.parts}, "weights": {}}
 
 
-def shape_ids(gen_dir) -> list:
-    """The ids of the shapes in a generation's ``offspring/`` (their ``ID.json`` part graphs;
-    ``ID.contacts.json`` and the like are not shapes), sorted."""
-    return sorted(p.stem for p in (Path(gen_dir) / "offspring").glob("*.json") if "." not in p.stem)
-
-
 def paths(gen_dir, sid: str, valid: bool = True) -> dict:
     """Where the artefacts of offspring ``sid`` go (``valid`` picks offspring/ or rejected/)."""
     gen_dir = Path(gen_dir)

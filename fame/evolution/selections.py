@@ -20,6 +20,15 @@ def valid_ids(summary: dict) -> list:
     return [c["id"] for c in summary["shapes"] if c["status"] in VALID]
 
 
+def generation_ids(index: dict) -> list:
+    """The shapes of a generation a user may pick, from the file that lists them: the valid
+    offspring of a ``candidates.json``, or every initial parent of generation 0's
+    ``selected.json`` (never from a folder's listing, which may hold other files)."""
+    if index.get("format") == "fame-selected/1":
+        return list(index.get("population", index["ids"]))
+    return valid_ids(index)
+
+
 def listed(path, what: str) -> list:
     """``(line number, entry)`` of a user's list file (the ``what`` in errors): one entry per
     line, ``#`` starts a comment, blank lines skipped.
@@ -48,20 +57,30 @@ def read_selection(path, generation: int, known=None) -> list:
     Raises
     ------
     FameError
-        For an empty file, an id of another generation, or an unknown id.
+        For an empty file, an id named twice, an id of another generation, or
+        an unknown id (one of another plan of the generation: its offspring
+        were bred from other parents).
     """
-    ids = list(dict.fromkeys(x for _, x in listed(path, "selection")))
-    if not ids:
+    from .plans import id_generation
+
+    entries = listed(path, "selection")
+    if not entries:
         raise FameError("the selection names no shape (one id per line)", path)
-    for k, sid in enumerate(ids):
-        other = sid.split("_o")[0] if sid.startswith("gen") and "_o" in sid else None
-        if generation > 0 and other != f"gen{generation}":
+    seen = {}
+    for line, sid in entries:
+        if sid in seen:
+            raise FameError(f"{sid!r} is named twice (lines {seen[sid]} and {line})", path,
+                            f"line {line}")
+        seen[sid] = line
+        if generation > 0 and id_generation(sid) != generation:
             raise FameError(f"{sid!r} is not a shape of generation {generation} "
-                            f"(its ids are gen{generation}_oNNNN)", path, f"line {k + 1}")
+                            f"(its ids are gen{generation}_PLAN_oNNNN)", path, f"line {line}")
         if known is not None and sid not in known:
-            raise FameError(f"generation {generation} has no offspring {sid!r}", path,
-                            f"line {k + 1}")
-    return ids
+            why = (" (an id of an earlier plan of the generation, bred from other parents: "
+                   "pick again from the current one)" if generation > 0 else "")
+            raise FameError(f"generation {generation} has no offspring {sid!r}{why}", path,
+                            f"line {line}")
+    return list(seen)
 
 
 def check_selections(folder, generations: int, initial_ids, results="results",
@@ -70,8 +89,9 @@ def check_selections(folder, generations: int, initial_ids, results="results",
     constraints file with an unknown label.
 
     ``selections/gen0.txt`` may name only initial parents; ``genN.txt`` only ids
-    ``genN_oNNNN``, and, once generation N has been made, only its valid offspring.
-    ``only`` checks one generation's file alone.
+    ``genN_PLAN_oNNNN``, and, once generation N has been made, only the valid offspring of
+    its plan (a pick wholly of an earlier plan is left to the generation's selection, which
+    says it is not used: :func:`stale_pick`). ``only`` checks one generation's file alone.
 
     Raises
     ------
@@ -96,8 +116,28 @@ def check_selections(folder, generations: int, initial_ids, results="results",
         candidates = Path(results) / f"gen{gen}" / "candidates.json"
         if gen > 0 and candidates.is_file():
             data = read_json(candidates)
+            if stale_pick(path, gen, data.get("tag")):
+                continue  # of an earlier plan: the generation's selection says so, unused
             known = set(valid_ids(data))
         read_selection(path, gen, known)
+
+
+def stale_pick(path, generation: int, tag) -> str | None:
+    """The plan tag of a pick file whose every id belongs to another plan of the generation than
+    plan ``tag`` (a pick made before the generation was bred again from other parents), else
+    ``None``. Such a pick cannot name a current shape, and is not used."""
+    from .plans import OFFSPRING_ID
+
+    if tag is None or generation == 0:
+        return None
+    tags = set()
+    for _, sid in listed(path, "selection"):
+        match = OFFSPRING_ID.fullmatch(sid)
+        if not match or int(match.group(1)) != generation:
+            return None
+        tags.add(match.group(2))
+    old = tags - {tag}
+    return sorted(old)[0] if old and tags == old else None
 
 
 def write_selection(generation: int, ids, folder="selections", results="results") -> Path:
@@ -111,32 +151,65 @@ def write_selection(generation: int, ids, folder="selections", results="results"
     FameError
         For a negative generation or an id it cannot name; nothing is written then.
     """
-    import tempfile
-
     from ..atomic import atomic_path
 
     if generation < 0:
         raise FameError(f"generation must be 0 or more, got {generation}")
-    text = "".join(f"{i}\n" for i in ids)
     path = Path(folder) / f"gen{generation}.txt"
-    with tempfile.TemporaryDirectory() as tmp:
-        Path(tmp, path.name).write_text(text)
-        initial = _initial_ids(results) if generation == 0 else ()
-        check_selections(tmp, generation, initial, results, only=generation)
+    check_ids(ids, generation, pickable(generation, results), path.name)
     with atomic_path(path) as out:
-        out.write_text(text)
+        out.write_text("".join(f"{i}\n" for i in ids))
     return path
 
 
-def _initial_ids(results) -> list:
-    """The initial parents' ids, from ``results/gen0/selected.json`` or its folder."""
-    from .offspring import shape_ids
+def pickable(generation: int, results="results"):
+    """The ids a pick of a generation may name (``None`` while the generation is not made):
+    the initial parents, or the valid offspring of the generation's current plan."""
+    from ..schemas import read_json
 
-    ids = shape_ids(Path(results) / "gen0")
-    if not ids:
-        raise FameError("generation 0 has not been made: run the workflow first",
-                        Path(results) / "gen0" / "offspring")
-    return ids
+    if generation == 0:
+        return set(_initial_ids(results))
+    candidates = Path(results) / f"gen{generation}" / "candidates.json"
+    return set(valid_ids(read_json(candidates))) if candidates.is_file() else None
+
+
+def check_ids(ids, generation: int, known, where: str) -> list:
+    """The ids of a pick, checked as :func:`read_selection` checks a file's (``where`` names
+    what the user wrote: the file, or the request).
+
+    Raises
+    ------
+    FameError
+        For no id, an id that is not a string, one named twice, more ids than
+        the generation has, or an id it does not have.
+    """
+    if not isinstance(ids, (list, tuple)) or not ids or not all(isinstance(i, str) for i in ids):
+        raise FameError("a pick must name at least one shape id", where)
+    from .plans import id_generation
+
+    twice = sorted({i for i in ids if list(ids).count(i) > 1})
+    if twice:
+        raise FameError(f"{twice[0]!r} is named more than once", where)
+    if known is not None and len(ids) > len(known):
+        raise FameError(f"{len(ids)} ids, but generation {generation} has only {len(known)} "
+                        "shapes to pick", where)
+    for sid in ids:
+        if generation > 0 and id_generation(sid) != generation:
+            raise FameError(f"{sid!r} is not a shape of generation {generation} "
+                            f"(its ids are gen{generation}_PLAN_oNNNN)", where)
+        if known is not None and sid not in known:
+            raise FameError(f"generation {generation} has no offspring {sid!r}", where)
+    return list(ids)
+
+
+def _initial_ids(results) -> list:
+    """The initial parents' ids, from ``results/gen0/selected.json``."""
+    from ..schemas import read_json
+
+    path = Path(results) / "gen0" / "selected.json"
+    if not path.is_file():
+        raise FameError("generation 0 has not been made: run the workflow first", path)
+    return generation_ids(read_json(path))
 
 
 def constraints_path(folder, generation: int) -> Path:

@@ -42,6 +42,7 @@ def start(ids, shape_paths, selection, out, log=print) -> dict:
     paths = dict(zip(ids, shape_paths, strict=True))
     ranked = {"shapes": [{"id": i} for i in ids]}
     data = select(0, ranked, ids, paths, len(ids), selection or None)
+    data["population"] = list(ids)  # every initial parent, picked or not
     write_json(out, data)
     log(f"generation 0: {len(data['ids'])} parents by {data['by']}: {', '.join(data['ids'])}")
     return data
@@ -49,8 +50,13 @@ def start(ids, shape_paths, selection, out, log=print) -> dict:
 
 def crossover(selected_path, out, constraints, budget: int, seed: int, max_added: int,
               max_units: int, shard_size: int, log=print, deletions: bool = False) -> dict:
-    """A generation's checkpoint: the crossover plan (``crossover.json``)."""
-    from .crossover import plan, shards
+    """A generation's checkpoint: the crossover plan (``crossover.json``).
+
+    The plan's offspring ids carry its tag; a folder that holds another plan is
+    moved away first, with every later generation (:func:`fame.evolution.plans.adopt`).
+    """
+    from .crossover import plan, retag, shards
+    from .plans import adopt, choose_tag
     from .population import load_population
 
     selected = read_json(selected_path)
@@ -59,16 +65,26 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
     pool = {sid: len(m.groups) for sid, m in population.items()}
     log(f"generation {generation}: population {', '.join(population)}; part groups {pool}; "
         f"constraints {constraints or 'none'}")
-    data, _ = plan(population, generation, constraints, budget, seed, max_units, log, deletions)
+    inputs = json.dumps([[e["id"], e["digest"]] for e in selected["shapes"]])
+    data, _ = plan(population, generation, constraints, budget, seed, max_units, log, deletions,
+                   inputs)
+    gen_dir = Path(out).parent
+    tag = choose_tag(data["digest"], gen_dir)
+    if tag != data["tag"]:
+        retag(data, {}, tag)
     if data["message"]:
         log(data["message"])
         print(f"fame: generation {generation}: {data['message']}")
     data["selected"] = selected["ids"]
     data["shards"] = shards(data, shard_size)
+    moved = adopt(gen_dir, generation, tag, data["digest"], log)
+    if moved:
+        print(f"fame: generation {generation} has a new plan ({tag}); the folders of the "
+              f"plans it replaces ({', '.join(moved)}) are now under replaced/")
     write_json(out, data)
     composed = sum(c["status"] == "composed" for c in data["candidates"])
-    log(f"{data['moves']} allowed moves, {data['drawn']} drawn, {composed} composed, "
-        f"{len(data['shards'])} offspring jobs")
+    log(f"plan {tag}: {data['moves']} allowed moves, {data['drawn']} drawn, {composed} "
+        f"composed, {len(data['shards'])} offspring jobs")
     return data
 
 
@@ -124,7 +140,8 @@ def selected(ranked_path, candidates_path, selection, keep: int, out, log=print)
     gen_dir = Path(candidates_path).parent
     valid = valid_ids(summary)
     shape_paths = {i: str(paths(gen_dir, i)["shape"]) for i in valid}
-    data = select(summary["generation"], ranked, valid, shape_paths, keep, selection or None)
+    data = select(summary["generation"], ranked, valid, shape_paths, keep, selection or None,
+                  summary.get("tag"))
     write_json(out, data)
     log(f"generation {summary['generation']}: {len(data['ids'])} parents by {data['by']}: "
         f"{', '.join(data['ids']) or 'none'}")
@@ -168,14 +185,11 @@ def thumbnails(index_path, out_dir, size: int, log=print) -> list:
     """
     from ..render import thumbnails as draw
     from ..shape import load_shape
-    from .offspring import paths, shape_ids
-    from .selections import valid_ids
+    from .offspring import paths
+    from .selections import generation_ids
 
     gen_dir = Path(index_path).parent
-    if Path(index_path).name == "selected.json":
-        ids = shape_ids(gen_dir)
-    else:
-        ids = valid_ids(read_json(index_path))
+    ids = generation_ids(read_json(index_path))
     Path(out_dir).mkdir(parents=True, exist_ok=True)
     shapes = [load_shape(paths(gen_dir, sid)["shape"]) for sid in ids]
     draw(shapes, [Path(out_dir) / f"{sid}.png" for sid in ids], size)

@@ -55,6 +55,7 @@ from __future__ import annotations
 
 import itertools
 import time
+import numpy as np
 from dataclasses import dataclass, field
 
 from ..errors import FameError
@@ -255,16 +256,27 @@ class PartialShapes:
         """
         key = (mask, category)
         if key not in self._space:
-            if mask == self.full and category in self._whole_fields:
-                W, points = self._whole_fields[category], self.props.points
-            elif mask == self._fields[0] and category in self._fields[2]:
-                W, points = self._fields[2][category], self._fields[1]
-            else:
-                ev, points = self.evaluate(mask, category)
-                W = ev.W
+            W, points = self._field(mask, category)
             model = self.models[category]
             self._space[key] = all(model.space_free(W, points, self.props.points))
         return self._space[key]
+
+    def _field(self, mask: int, category: str) -> tuple:
+        """The weight field of a category's proto-patches on a partial shape, and its points."""
+        if mask == self.full and category in self._whole_fields:
+            return self._whole_fields[category], self.props.points
+        if mask == self._fields[0] and category in self._fields[2]:
+            return self._fields[2][category], self._fields[1]
+        ev, points = self.evaluate(mask, category)
+        return ev.W, points
+
+    def blocking_parts(self, mask: int, category: str) -> list:
+        """The parts of the whole shape that block a category's functional spaces as partial
+        shape ``mask`` places them, most points inside first (empty when they are free)."""
+        W, points = self._field(mask, category)
+        inside = self.models[category].blocking(W, points, self.props.points)
+        parts, counts = np.unique(self.props.part[inside], return_counts=True)
+        return [int(p) for _, p in sorted(zip(-counts, parts))]
 
     def _whole(self) -> dict:
         """Whole-shape raw and normalised scores per category."""
@@ -477,6 +489,9 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
                          "raw_whole": round(ps.whole[c]["raw"], 5),
                          "best_parts": best["parts"], "best_stable": best["stable"],
                          "space_free": result.space_free[c]}
+        if not result.space_free[c]:
+            categories[c]["space_blocked_by"] = ps.blocking_parts(
+                ps.validity.mask(best["parts"]), c)
     return {"format": "fame-scores/1", "id": ps.shape.id, "method": result.method,
             "params": result.params, "theta": THETA, "parts": len(ps.shape.parts),
             "units": [list(u) for u in ps.units], "validity": ps.validity.report(),

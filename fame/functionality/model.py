@@ -281,22 +281,39 @@ class CategoryModel:
         """
         obstacles = points if obstacles is None else obstacles
         out = np.full(len(self.patch_types), np.nan)
-        bounds = points_bounds(points)
-        for i, patch_type in enumerate(self.patch_types):
-            if np.isnan(self.spaces[i]).any():
-                continue
-            space = place_space(self.space_kind, patch_type, self.spaces[i], W[:, i], points,
-                                bounds)
+        for i, space in self._placed_spaces(W, points):
             out[i] = space.contains(obstacles).sum() / max(len(points), 1)
         return out
+
+    def _placed_spaces(self, W, points):
+        """``(proto-patch index, placed space)`` of every proto-patch with a functional space."""
+        bounds = points_bounds(points)
+        for i, patch_type in enumerate(self.patch_types):
+            if not np.isnan(self.spaces[i]).any():
+                yield i, place_space(self.space_kind, patch_type, self.spaces[i], W[:, i],
+                                     points, bounds)
+
+    def _tolerances(self, count: int) -> np.ndarray:
+        tolerance = np.asarray(self.space_tolerance, float)
+        return tolerance if len(tolerance) == count else np.full(count, SPACE_TOLERANCE)
 
     def space_free(self, W, points, obstacles=None):
         """Per proto-patch, whether its functional space is free (occupancy within tolerance)."""
         occupancy = self.space_occupancy(W, points, obstacles)
-        tolerance = self.space_tolerance
-        if len(tolerance) != len(occupancy):  # an untrained model
-            tolerance = np.full(len(occupancy), SPACE_TOLERANCE)
+        tolerance = self._tolerances(len(occupancy))  # an untrained model has none of its own
         return [bool(np.isnan(o) or o <= t) for o, t in zip(occupancy, tolerance)]
+
+    def blocking(self, W, points, obstacles=None) -> np.ndarray:
+        """Which of ``obstacles`` lie inside a functional space that they block (one whose
+        occupancy is beyond its tolerance): ``(q,) bool``, all False where every space is free."""
+        obstacles = points if obstacles is None else obstacles
+        tolerance = self._tolerances(len(self.patch_types))
+        out = np.zeros(len(obstacles), bool)
+        for i, space in self._placed_spaces(W, points):
+            inside = space.contains(obstacles)
+            if inside.sum() / max(len(points), 1) > tolerance[i]:
+                out |= inside
+        return out
 
 
 def save_model(model: CategoryModel, path) -> None:

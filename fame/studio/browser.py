@@ -16,6 +16,7 @@ import time
 from contextlib import contextmanager
 
 from ..errors import FameError
+from . import views
 
 #: Browser window size for every measurement and screenshot.
 WINDOW = (1400, 1000)
@@ -146,8 +147,8 @@ def bench_studio(results="results", generation: int | None = None, repeats: int 
     folder = ResultsFolder(results, selections)
     if generation is None:
         made = [n for n in folder.generations() if n > 0] or [0]
-        generation = max(made, key=lambda n: len(folder.generation(n)["offspring"]))
-    view = folder.generation(generation)
+        generation = max(made, key=lambda n: len(views.generation(folder, n)["offspring"]))
+    view = views.generation(folder, generation)
     shown = view["offspring"]
     if not all(e["thumbnail"] for e in shown):
         raise FameError(f"generation {generation} has offspring without thumbnails: make "
@@ -182,7 +183,7 @@ def screenshots(app, out_dir, generation: int | None = None, shape: str | None =
     folder = app.config["folder"]
     made = folder.generations()
     generation = made[-1] if generation is None else generation
-    shape = shape or folder.generation(generation)["offspring"][0]["id"]
+    shape = shape or views.generation(folder, generation)["offspring"][0]["id"]
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     shots = []
@@ -191,7 +192,7 @@ def screenshots(app, out_dir, generation: int | None = None, shape: str | None =
                            ("shape", f"/shape/{shape}"), ("lineage", "/lineage")):
             web.open(url + page)
             if name == "shape":
-                pick = _partial_to_show(folder.shape(shape))
+                pick = _partial_to_show(views.shape(folder, shape))
                 if pick:
                     web.driver.find_element(
                         "css selector", f"button.show[data-category='{pick}']").click()

@@ -1,21 +1,23 @@
-"""What the studio shows, read from a results folder: generations, shapes, lineage.
+"""A results folder as the studio reads it: generations, the shapes their plans list, files.
 
-Everything here only reads. Ids that a request names are checked against the
-folder's own files before any path is built from them, so that no request can
-reach outside it.
+Everything here only reads. A generation's shapes are the ones its plan lists
+(``candidates.json``; generation 0: ``selected.json``), never what a folder
+listing finds, so a file left by another plan is never served. Ids that a
+request names are checked against those lists before any path is built from
+them, so that no request can reach outside the folder.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 from pathlib import Path
 
 from ..errors import FameError
 
-#: What a shape id may look like (library ids, import ids, offspring ids ``genN_oNNNN``).
+#: What a shape id may look like (library ids, import ids, offspring ids ``genN_TAG_oNNNN``).
 ID_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]{0,99}")
-_OFFSPRING = re.compile(r"gen([1-9][0-9]*)_o[0-9]+")
 
 
 class StudioError(FameError):
@@ -24,13 +26,6 @@ class StudioError(FameError):
     def __init__(self, message: str, status: int = 400):
         super().__init__(message)
         self.status = status
-
-
-def _read(path) -> dict:
-    try:
-        return json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, ValueError) as exc:
-        raise FameError(f"cannot read {Path(path).name}: {exc}", path) from None
 
 
 class ResultsFolder:
@@ -48,10 +43,46 @@ class ResultsFolder:
     def __init__(self, root, selections="selections"):
         self.root = Path(root).resolve()
         self.selections = Path(selections)
+        self._cache = {}
         if not (self.root / "gen0").is_dir():
             raise FameError("no evolution here (no gen0/): run the workflow first", self.root)
 
-    # ------------------------------------------------------------------ paths
+    # ------------------------------------------------------------------ reading
+    def read(self, path) -> dict:
+        """A JSON artefact, parsed once per version of the file (its size and change time).
+
+        Raises
+        ------
+        FameError
+            Naming the file by its place in the results folder.
+        """
+        path = Path(path)
+        try:
+            stat = path.stat()
+            key = (str(path), stat.st_mtime_ns, stat.st_size)
+            if self._cache.get(path, (None,))[0] != key:
+                self._cache[path] = (key, json.loads(path.read_text(encoding="utf-8")))
+        except (OSError, ValueError) as exc:
+            raise FameError(f"cannot read {self.name(path)}: {exc}") from None
+        return self._cache[path][1]
+
+    def name(self, path) -> str:
+        """A path as the user knows it: relative to the results folder."""
+        path = Path(path)
+        return str(path.relative_to(self.root)) if path.is_relative_to(self.root) else path.name
+
+    def version(self, *paths) -> str:
+        """A short digest of some files' contents (for URLs and ETags), cached per version."""
+        h = hashlib.sha256()
+        for path in paths:
+            stat = Path(path).stat()
+            key = ("digest", str(path), stat.st_mtime_ns, stat.st_size)
+            if key not in self._cache:
+                self._cache[key] = hashlib.sha256(Path(path).read_bytes()).hexdigest()
+            h.update(self._cache[key].encode())
+        return h.hexdigest()[:16]
+
+    # ------------------------------------------------------------------ generations
     def generation_dir(self, n: int) -> Path:
         """The folder of generation ``n``; a 404 when it has not been made."""
         folder = self.root / f"gen{int(n)}"
@@ -73,20 +104,66 @@ class ResultsFolder:
             made.append(n)
         return made
 
-    def shape_generation(self, sid: str) -> int:
-        """The generation a shape id belongs to (0: an initial parent); a 4xx if none has it."""
+    def selected(self, n: int) -> dict:
+        """A generation's ``selected.json`` (an empty one before it is written)."""
+        path = self.root / f"gen{n}" / "selected.json"
+        return self.read(path) if path.is_file() else {"ids": [], "by": None}
+
+    def summary(self, n: int) -> dict:
+        """A generation's ``candidates.json`` (n >= 1)."""
+        return self.read(self.generation_dir(n) / "candidates.json")
+
+    def candidates(self, n: int) -> dict:
+        """Id -> entry of every shape generation ``n`` lists: the initial parents (status
+        ``parent``) or the plan's candidates with their status."""
+        from ..evolution.selections import generation_ids
+
+        if n == 0:
+            return {sid: {"id": sid, "status": "parent"}
+                    for sid in generation_ids(self.read(self.generation_dir(0) / "selected.json"))}
+        return {c["id"]: c for c in self.summary(n)["shapes"]}
+
+    # ------------------------------------------------------------------ one shape
+    def locate(self, sid: str) -> tuple:
+        """``(generation, entry)`` of any shape a plan lists, dropped ones included; a 4xx
+        for an id no current plan lists."""
+        from ..evolution.plans import OFFSPRING_ID
+
         if not isinstance(sid, str) or not ID_PATTERN.fullmatch(sid):
             raise StudioError(f"{sid!r} is not a shape id", 400)
-        match = _OFFSPRING.fullmatch(sid)
+        match = OFFSPRING_ID.fullmatch(sid)
         gen = int(match.group(1)) if match else 0
-        folder = self.root / f"gen{gen}" / "offspring"
-        if not (folder / f"{sid}.json").is_file():
-            raise StudioError(f"no valid shape {sid!r} in this evolution", 404)
+        try:
+            entry = self.candidates(gen).get(sid)
+        except StudioError:
+            entry = None
+        if entry is None:
+            where = ""
+            if match and (self.root / "replaced" / f"gen{gen}_{match.group(2)}").is_dir():
+                where = (f" (it belongs to plan {match.group(2)} of generation {gen}, which "
+                         f"another plan replaced: see replaced/gen{gen}_{match.group(2)}/)")
+            raise StudioError(f"no shape {sid!r} in this evolution{where}", 404)
+        return gen, entry
+
+    def shape_generation(self, sid: str) -> int:
+        """The generation of a valid shape (an initial parent or a valid offspring); a 4xx for
+        any other id, a dropped one saying why it was dropped."""
+        from ..evolution.selections import VALID
+
+        gen, entry = self.locate(sid)
+        if entry["status"] not in (*VALID, "parent"):
+            raise StudioError(f"{sid!r} was dropped: {entry.get('reason')}", 404)
         return gen
 
-    def shape_path(self, sid: str) -> Path:
-        """The part graph ``ID.json`` of a valid shape (checked by :meth:`shape_generation`)."""
-        return self.root / f"gen{self.shape_generation(sid)}" / "offspring" / f"{sid}.json"
+    def shape_path(self, sid: str) -> Path | None:
+        """The part graph ``ID.json`` of a shape: a valid one's, a dropped one's where it was
+        composed (``rejected/``); ``None`` for one dropped before it had a shape."""
+        from ..evolution.offspring import paths
+
+        gen, entry = self.locate(sid)
+        valid = entry["status"] != "dropped"
+        path = paths(self.root / f"gen{gen}", sid, valid)["shape"]
+        return path if path.is_file() else None
 
     def thumbnail(self, gen: int, sid: str) -> Path:
         """A shape's picture in ``genN/thumbs/``; a 404 when it has not been drawn."""
@@ -97,121 +174,18 @@ class ResultsFolder:
             raise StudioError(f"no thumbnail of {sid!r} yet (the workflow draws genN/thumbs/)", 404)
         return path
 
-    # ------------------------------------------------------------------ views
-    def _selected(self, n: int) -> dict:
-        path = self.root / f"gen{n}" / "selected.json"
-        return _read(path) if path.is_file() else {"ids": [], "by": None}
+    def thumbnail_url(self, gen: int, sid: str) -> str | None:
+        """The URL of a shape's picture, with a digest of the file in it (so that a remade
+        picture is never taken from a browser's cache); ``None`` before it is drawn."""
+        path = self.root / f"gen{gen}" / "thumbs" / f"{sid}.png"
+        return f"/thumb/{gen}/{sid}.png?v={self.version(path)}" if path.is_file() else None
 
-    def _user_file(self, name: str) -> list | None:
-        """The entries of a user's file in ``selections/`` (``None`` without one)."""
-        from ..evolution.selections import listed
-
-        path = self.selections / name
-        return [x for _, x in listed(path, name)] if path.is_file() else None
-
-    def out_of_date(self, n: int) -> list:
-        """Why generation ``n`` is not what a run would make now (empty when it is): it was bred
-        from other parents than generation n-1's selection, or picks or constraints saved for
-        it have not been run yet."""
-        from ..evolution.selections import read_constraints
-
-        if n == 0:
-            return []
-        plan = _read(self.root / f"gen{n}" / "crossover.json")
-        parents = self._selected(n - 1).get("ids", [])
-        why = []
-        if plan.get("selected") != parents:
-            why.append(f"it was bred from other parents than generation {n - 1}'s selection")
-        picks = self._user_file(f"gen{n - 1}.txt")
-        if picks is not None and picks != parents:
-            why.append(f"the picks saved for generation {n - 1} have not been run yet")
-        path = self.selections / f"gen{n}.constraints.txt"
-        if path.is_file():
-            try:
-                saved = read_constraints(path)
-            except FameError:
-                saved = None
-            if saved != plan.get("constraints"):
-                why.append(f"the constraints saved for generation {n} have not been run yet")
-        return why
-
-    def generation(self, n: int) -> dict:
-        """A generation's page: its valid offspring (ranked first), its picks and constraints."""
-        from ..evolution.offspring import shape_ids
-        from ..render import label_colour, legend_entries, ordered_labels
-        from ..vocab import LABELS
-
-        folder = self.generation_dir(n)
-        selected = self._selected(n)
-        thumbs = folder / "thumbs"
-        if n == 0:
-            graphs = {sid: _read(folder / "offspring" / f"{sid}.json")
-                      for sid in shape_ids(folder)}  # the part graphs; no mesh is needed here
-            entries = [{"id": sid, "rank": None, "status": "parent", "s_p": None, "s_m": None,
-                        "labels": sorted({p["label"] for p in g["parts"] if p.get("label")}),
-                        "categories": g["categories"], "parents": [], "operation": None,
-                        "validity": None} for sid, g in graphs.items()]
-            present = ordered_labels(p.get("label") for g in graphs.values() for p in g["parts"])
-            constraints, counts = [], {"parents": len(graphs)}
-        else:
-            summary = _read(folder / "candidates.json")
-            ranked = {e["id"]: e for e in _read(folder / "ranked.json")["shapes"]}
-            valid = [c for c in summary["shapes"] if c["status"] in ("ranked", "not_diverse")]
-            valid.sort(key=lambda c: (ranked[c["id"]]["rank"] if c["id"] in ranked else 10**9,
-                                      c["id"]))
-            entries = [{"id": c["id"], "rank": ranked.get(c["id"], {}).get("rank"),
-                        "status": c["status"], "s_p": c.get("s_p"), "s_m": c.get("s_m"),
-                        "labels": c.get("labels", []),
-                        "categories": [ranked[c["id"]]["category"]] if c["id"] in ranked else [],
-                        "parents": c.get("parents", []), "operation": c.get("operation"),
-                        "validity": c.get("validity")} for c in valid]
-            present = ordered_labels(x for e in entries for x in e["labels"])
-            constraints, counts = summary.get("constraints", []), summary.get("statuses", {})
-        chosen = set(selected.get("ids", []))
-        for e in entries:
-            e["selected"] = e["id"] in chosen
-            e["thumbnail"] = (f"/thumb/{n}/{e['id']}.png"
-                              if (thumbs / f"{e['id']}.png").is_file() else None)
-        pick = self._user_file(f"gen{n}.txt")
-        next_constraints = self._user_file(f"gen{n + 1}.constraints.txt")
-        made = self.generations()
-        return {"generation": n, "generations": made, "constraints": constraints,
-                "counts": counts, "selected_by": selected.get("by"),
-                "out_of_date": self.out_of_date(n), "offspring": entries,
-                "selection_file": pick, "next_constraints": next_constraints,
-                "next_made": n + 1 in made,
-                "next_out_of_date": self.out_of_date(n + 1) if n + 1 in made else [],
-                "labels": [{"name": x, "rgb": list(label_colour(x))} for x in LABELS],
-                "legend": [{"name": name, "rgb": list(rgb)}
-                           for name, rgb in legend_entries(present)]}
-
-    def shape(self, sid: str) -> dict:
-        """A shape's page: its parts with their colours, scores, partial shapes and lineage."""
-        from ..render import label_colour, legend_entries, labels_present
-        from ..shape import load_shape
-
-        gen = self.shape_generation(sid)
-        folder = self.root / f"gen{gen}"
-        shape = load_shape(folder / "offspring" / f"{sid}.json")
-        scores_path = folder / "scores" / f"{sid}.json"
-        scores = _read(scores_path) if scores_path.is_file() else None
-        categories = []
-        if scores:
-            for cat, s in sorted(scores["categories"].items(), key=lambda kv: -kv[1]["score"]):
-                categories.append({"category": cat, "score": s["score"],
-                                   "parts": s.get("best_parts", []),
-                                   "whole": s.get("whole")})
-        record_path = folder / "records" / f"{sid}.json"
-        record = _read(record_path) if record_path.is_file() else {}
-        return {"id": sid, "generation": gen, "categories": shape.categories,
-                "parts": [{"id": p.id, "name": p.name, "label": p.label,
-                           "rgb": list(label_colour(p.label))} for p in shape.parts],
-                "s_p": scores and scores.get("s_p"), "s_m": scores and scores.get("s_m"),
-                "theta": scores and scores.get("theta"), "scores": categories,
-                "lineage": shape.lineage, "validity": record.get("validity"),
-                "legend": [{"name": name, "rgb": list(rgb)}
-                           for name, rgb in legend_entries(labels_present([shape]))],
-                "model": f"/api/model/{sid}.glb"}
+    def model_files(self, sid: str) -> list:
+        """The files a shape's GLB is made of (its part graph and mesh); a 404 without them."""
+        path = self.shape_path(sid)
+        if path is None:
+            raise StudioError(f"{sid!r} was dropped before it had a shape", 404)
+        return [path, path.with_suffix(".ply")]
 
     def glb(self, sid: str) -> bytes:
         """A shape as binary glTF: one node ``part_ID`` per part in its label's colour, +Y up
@@ -219,17 +193,11 @@ class ResultsFolder:
         from ..shape import load_shape
         from .model import shape_glb
 
-        return shape_glb(load_shape(self.shape_path(sid)))
+        return shape_glb(load_shape(self.model_files(sid)[0]))
 
-    def lineage(self) -> dict:
-        """The whole evolution as a tree: every valid shape, its parents, and the picks."""
-        nodes, edges = [], []
-        for n in self.generations():
-            view = self.generation(n)
-            for e in view["offspring"]:
-                nodes.append({"id": e["id"], "generation": n, "rank": e["rank"],
-                              "status": e["status"], "selected": e["selected"],
-                              "s_p": e["s_p"], "thumbnail": e["thumbnail"]})
-                edges += [{"from": p, "to": e["id"]} for p in e["parents"]]
-        known = {x["id"] for x in nodes}
-        return {"nodes": nodes, "edges": [e for e in edges if e["from"] in known]}
+    def user_file(self, name: str) -> list | None:
+        """The entries of a user's file in ``selections/`` (``None`` without one)."""
+        from ..evolution.selections import listed
+
+        path = self.selections / name
+        return [x for _, x in listed(path, name)] if path.is_file() else None

@@ -61,7 +61,8 @@ class Runner:
         self._lock = threading.Lock()
         self._process = None
         self._state = {"state": "idle", "generation": None, "done": 0, "total": 0,
-                       "returncode": None, "started": None, "seconds": None, "log": None}
+                       "progress": 0.0, "returncode": None, "started": None, "seconds": None,
+                       "log": None}
         self._tail = collections.deque(maxlen=TAIL)
 
     def command(self, generation: int) -> list:
@@ -100,8 +101,8 @@ class Runner:
                 start_new_session=True, preexec_fn=_interruptible)
             self._tail.clear()
             self._state = {"state": "running", "generation": generation, "done": 0, "total": 0,
-                           "returncode": None, "started": time.time(), "seconds": None,
-                           "log": str(log_path)}
+                           "progress": 0.0, "returncode": None, "started": time.time(),
+                           "seconds": None, "log": str(log_path)}
             threading.Thread(target=self._follow, args=(self._process, log), daemon=True).start()
         return self.status()
 
@@ -114,7 +115,11 @@ class Runner:
                     self._tail.append(line.rstrip("\n"))
                     match = PROGRESS.search(line)
                     if match:
-                        self._state["done"], self._state["total"] = map(int, match.groups())
+                        done, total = map(int, match.groups())
+                        # the total grows once a generation's plan says how many offspring
+                        # jobs it has: the share shown never goes back
+                        self._state.update(done=done, total=total, progress=max(
+                            self._state["progress"], done / max(total, 1)))
             code = process.wait()
         with self._lock:
             ended = ("stopped" if self._state.pop("stopping", False)
@@ -123,10 +128,13 @@ class Runner:
                                seconds=round(time.time() - self._state["started"], 1))
             if code == 0 and self._state["total"] == 0:  # nothing was left to do
                 self._state["done"] = self._state["total"] = 1
+            if code == 0:
+                self._state["progress"] = 1.0
 
     def status(self) -> dict:
         """The run's state (``idle``, ``running``, ``finished``, ``failed`` or ``stopped``),
-        jobs done and total, and the last lines of its log."""
+        jobs done and total, ``progress`` (the share done, which never goes back, though the
+        total grows once a plan is made) and the last lines of its log."""
         with self._lock:
             state = dict(self._state)
             state["tail"] = list(self._tail)

@@ -12,11 +12,31 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import FameError
+from . import views
 from .folder import ResultsFolder, StudioError
 from .runner import Runner
 
 STATIC = Path(__file__).parent / "static"
 TEMPLATES = Path(__file__).parent / "templates"
+#: Largest request body accepted (a pick of every shape of a large generation fits many times).
+MAX_BODY = 64 * 1024
+
+
+def config_schedule(workdir, configfile=None):
+    """The config's label constraints per generation (``evolution.constraints``), as a function
+    of the generation number; ``None`` where the config cannot be read."""
+    import yaml
+
+    from ..evolution.settings import constraints_schedule
+
+    path = Path(configfile) if configfile else Path(workdir) / "config.yaml"
+    try:
+        evolution = (yaml.safe_load(path.read_text()) or {}).get("evolution") or {}
+        given = evolution.get("constraints", [])
+        lists = constraints_schedule(given, max(1, len(given)))
+    except (OSError, ValueError, FameError, AttributeError):
+        return None
+    return lambda gen: list(lists[min(gen, len(lists)) - 1])
 
 
 def create_app(results="results", selections="selections", workdir=".", snakefile=None,
@@ -38,7 +58,8 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
     """
     from flask import Flask, jsonify, redirect, render_template, request, send_file
 
-    from ..evolution.selections import check_labels, write_constraints, write_selection
+    from ..evolution.selections import (check_ids, check_labels, pickable, write_constraints,
+                                        write_selection)
 
     workdir = Path(workdir).resolve()
     results_path = Path(results) if Path(results).is_absolute() else workdir / results
@@ -48,7 +69,8 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
     runner = Runner(workdir, str(results), folder.root / "studio", snakefile, configfile, cores)
     app = Flask(__name__, static_folder=str(STATIC), static_url_path="/static",
                 template_folder=str(TEMPLATES))
-    app.config.update(folder=folder, runner=runner)
+    app.config.update(folder=folder, runner=runner, MAX_CONTENT_LENGTH=MAX_BODY)
+    schedule = config_schedule(workdir, configfile)
 
     @app.errorhandler(StudioError)
     def refused(exc):
@@ -65,6 +87,16 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
     @app.errorhandler(405)
     def not_allowed(exc):
         return jsonify(error=f"{request.method} is not allowed on {request.path}"), 405
+
+    @app.errorhandler(413)
+    def too_large(exc):
+        return jsonify(error=f"the request body is larger than {MAX_BODY // 1024} KB"), 413
+
+    def revalidated(response, tag: str):
+        """A response the browser keeps but asks about again each time (ETag ``tag``)."""
+        response.set_etag(tag)
+        response.headers["Cache-Control"] = "no-cache"
+        return response.make_conditional(request)
 
     def body() -> dict:
         """The JSON object of a POST (only JSON, so no other site's form can post here)."""
@@ -87,7 +119,7 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     @app.get("/shape/<sid>")
     def shape_page(sid):
-        folder.shape_generation(sid)
+        folder.locate(sid)  # dropped candidates have a page too: it says why
         return render_template("shape.html")
 
     @app.get("/lineage")
@@ -101,26 +133,33 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     @app.get("/api/generation/<int:n>")
     def generation(n):
-        return jsonify(folder.generation(n))
+        return jsonify(views.generation(folder, n, schedule))
 
     @app.get("/api/shape/<sid>")
     def shape(sid):
-        return jsonify(folder.shape(sid))
+        return jsonify(views.shape(folder, sid))
 
     @app.get("/api/model/<sid>.glb")
     def model(sid):
-        from io import BytesIO
+        from flask import make_response
 
-        return send_file(BytesIO(folder.glb(sid)), mimetype="model/gltf-binary",
-                         download_name=f"{sid}.glb")
+        tag = folder.version(*folder.model_files(sid))
+        if tag in request.if_none_match:
+            return revalidated(make_response("", 304), tag)
+        response = make_response(folder.glb(sid))
+        response.mimetype = "model/gltf-binary"
+        response.headers["Content-Disposition"] = f"attachment; filename={sid}.glb"
+        return revalidated(response, tag)
 
     @app.get("/api/lineage")
     def lineage():
-        return jsonify(folder.lineage())
+        return jsonify(views.lineage(folder))
 
     @app.get("/thumb/<int:n>/<sid>.png")
     def thumbnail(n, sid):
-        return send_file(folder.thumbnail(n, sid), mimetype="image/png", max_age=60)
+        path = folder.thumbnail(n, sid)
+        return revalidated(send_file(path, mimetype="image/png", etag=False, max_age=0,
+                                     conditional=False), folder.version(path))
 
     @app.post("/api/generation/<int:n>/selection")
     def select(n):
@@ -129,11 +168,16 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
         folder.generation_dir(n)
         data = body()
         ids = data.get("ids")
-        if not isinstance(ids, list) or not ids or not all(isinstance(i, str) for i in ids):
-            raise StudioError("'ids' must be a non-empty list of shape ids")
-        for sid in ids:
-            if folder.shape_generation(sid) != n:
-                raise StudioError(f"{sid!r} is not a shape of generation {n}")
+        try:
+            check_ids(ids, n, None, "'ids'")
+            for sid in ids:
+                if folder.shape_generation(sid) != n:
+                    raise StudioError(f"{sid!r} is not a shape of generation {n}")
+            check_ids(ids, n, pickable(n, folder.root), "'ids'")
+        except StudioError:
+            raise
+        except FameError as exc:
+            raise StudioError(str(exc)) from None
         constraints = data.get("constraints")
         if constraints is not None:
             constraints = check_labels(constraints, f"gen{n + 1}.constraints.txt")

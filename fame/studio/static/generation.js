@@ -32,45 +32,63 @@ function render() {
   const picks = new Set(view.selection_file || view.offspring.filter((e) => e.selected).map((e) => e.id));
   const counts = Object.entries(view.counts).map(([k, v]) => `${v} ${k.replace("_", " ")}`).join(", ");
   document.getElementById("summary").textContent =
-    `generation ${n}: ${counts}` + (view.constraints.length ? `; constraints ${view.constraints.join(", ")}` : "");
+    `generation ${n}` + (view.tag ? ` (plan ${view.tag})` : "") + `: ${counts}` +
+    (view.constraints.length ? `; constraints ${view.constraints.join(", ")}` : "");
   document.title = `FAME studio: generation ${n}`;
   const stale = document.getElementById("stale");
   stale.hidden = !view.out_of_date.length;
   stale.textContent = `Generation ${n} is out of date: ${view.out_of_date.join("; ")}. ` +
     `Run it from generation ${n - 1}'s page to remake it.`;
   document.getElementById("controls-title").textContent = `Breed generation ${n + 1}`;
-  document.getElementById("pick-note").textContent = view.selection_file
+  const note = document.getElementById("pick-note");
+  note.textContent = view.selection_file
     ? `Ticked: your picks in selections/gen${n}.txt.`
-    : `Ticked: the ${picks.size} parents the workflow took (${view.selected_by}); save to make them your picks.`;
+    : `Ticked: the ${picks.size} parents the workflow took, ${view.selected_why}; save to make them your picks.`;
+  if (view.stale_selection) note.append(` (${view.stale_selection}.)`);
   if (view.next_out_of_date.length) {
-    document.getElementById("pick-note").append(` Generation ${n + 1} is out of date: ` +
-      `${view.next_out_of_date.join("; ")}; run it to remake it.`);
+    note.append(` Generation ${n + 1} is out of date: ${view.next_out_of_date.join("; ")}; run it to remake it.`);
   } else if (view.next_made) {
-    document.getElementById("pick-note").append(` Generation ${n + 1} was bred from these.`);
+    note.append(` Generation ${n + 1} was bred from these.`);
   }
-  const next = view.next_constraints ?? (view.constraints || []);
+  const next = view.next_constraints;
   document.getElementById("constraints").replaceChildren(
-    el("span", { class: "note" }, `Labels every offspring of generation ${n + 1} keeps: `),
+    el("span", { class: "note", id: "constraints-note" },
+      `Labels every offspring of generation ${n + 1} keeps (ticked: ${next.from}): `),
     ...view.labels.map((l) => el("label", {},
-      el("input", { type: "checkbox", class: "label-box", value: l.name, checked: next.includes(l.name) }),
+      el("input", { type: "checkbox", class: "label-box", value: l.name, checked: next.labels.includes(l.name) }),
       el("span", { class: "swatch", style: `background:${css(l.rgb)}` }), l.name)));
   document.getElementById("run").textContent = `Run generation ${n + 1}`;
   document.getElementById("legend").replaceChildren(legend(view.legend));
   document.getElementById("grid").replaceChildren(...view.offspring.map((e) => card(e, picks.has(e.id))));
+  renderDropped();
+}
+
+function renderDropped() {
+  const box = document.getElementById("dropped");
+  box.hidden = !view.dropped.length;
+  document.getElementById("dropped-title").textContent =
+    `${view.dropped.length} dropped candidates, with the reason of each`;
+  document.querySelector("#dropped tbody").replaceChildren(...view.dropped.map((d) => el("tr", { "data-id": d.id },
+    el("td", {}, el("a", { href: `/shape/${d.id}` }, d.id)),
+    el("td", {}, d.reason),
+    el("td", {}, d.parents.flatMap((p, i) => [i ? " × " : "", el("a", { href: `/shape/${p}` }, p)]), ` (${d.operation})`),
+    el("td", { class: "note" }, d.shape ? "its shape can be opened" : "never composed"))));
 }
 
 async function save() {
   const ids = [...document.querySelectorAll(".pick-box:checked")].map((b) => b.dataset.id);
   const constraints = [...document.querySelectorAll(".label-box:checked")].map((b) => b.value);
   const out = await postJSON(`/api/generation/${n}/selection`, { ids, constraints });
+  view = await getJSON(`/api/generation/${n}`);
+  render();
   document.getElementById("saved").textContent = `wrote ${out.written.join(" and ")}`;
   return out;
 }
 
 function showRun(s) {
   const bar = document.getElementById("progress");
-  bar.max = Math.max(s.total, 1);
-  bar.value = s.done;
+  bar.max = 1000;  // the share done, which never goes back (the job total grows once the plan is made)
+  bar.value = Math.round(1000 * (s.progress || 0));
   const what = s.generation ? `generation ${s.generation}: ` : "";
   document.getElementById("run-state").textContent = s.state === "idle" ? "no run yet"
     : `${what}${s.state}, ${s.done} of ${s.total} jobs` + (s.seconds !== null ? ` in ${s.seconds} s` : "");

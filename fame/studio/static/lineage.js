@@ -2,7 +2,7 @@
 import { getJSON, nav, fmt, showError } from "/static/common.js";
 
 const NS = "http://www.w3.org/2000/svg";
-const W = 120, H = 118, GAP_X = 90, GAP_Y = 10, TOP = 30;
+const W = 134, H = 118, GAP_X = 90, GAP_Y = 10, TOP = 30;
 
 function svg(tag, attrs, parent) {
   const node = document.createElementNS(NS, tag);
@@ -38,7 +38,7 @@ async function main() {
       const link = svg("a", { href: `/shape/${node.id}`, class: "node" + (node.selected ? " selected" : ""),
                               "data-id": node.id }, root);
       svg("rect", { x, y, width: W, height: H, rx: 5 }, link);
-      if (node.thumbnail) svg("image", { href: node.thumbnail, x: x + 18, y: y + 2, width: 84, height: 84 }, link);
+      if (node.thumbnail) svg("image", { href: node.thumbnail, x: x + (W - 84) / 2, y: y + 2, width: 84, height: 84 }, link);
       const t1 = svg("text", { x: x + 5, y: y + 100 }, link);
       t1.textContent = node.id;
       const t2 = svg("text", { x: x + 5, y: y + 113, fill: "#555" }, link);

@@ -18,6 +18,7 @@ key.position.set(-1.5, 3, 2);
 scene.add(key);
 const parts = new Map();  // part id -> mesh
 let active = null;
+let current = null;  // the shape's view
 
 function draw() {
   const w = canvas.clientWidth, h = canvas.clientHeight;
@@ -56,60 +57,94 @@ function highlight(entry, row) {
   }
   document.getElementById("scores-note").textContent = active
     ? `Showing the partial shape behind ${active.category}'s score (${active.parts.length} parts); the rest is faded.`
-    : "Bold: at least θ. Click a category to show the partial shape behind its score.";
+    : scoresNote(current);
   draw();
+}
+
+function partList(ids) {
+  return ids.length ? ids.join(", ") : "none";
 }
 
 function lineage(info) {
   const lin = info.lineage;
   if (!lin) return el("p", { class: "note" }, "An initial parent (generation 0).");
   const parents = lin.parents.flatMap((p, i) => [i ? " × " : "", el("a", { href: `/shape/${p}` }, p)]);
-  const steps = (lin.steps || []).map((s) => el("li", {},
-    `${s.operation}: `, s.outgoing ? `parts [${s.outgoing.join(", ")}] out, ` : "",
-    `parts [${(s.incoming || []).join(", ")}] of `, el("a", { href: `/shape/${s.donor}` }, s.donor), " in",
+  const target = lin.parents[0];
+  const steps = (lin.steps || []).map((s, k) => el("li", {},
+    `${s.operation}: `,
+    s.outgoing ? [`parts ${partList(s.outgoing)} of `, k ? "the shape so far" : el("a", { href: `/shape/${target}` }, target), " out; "] : "",
+    s.donor ? [`parts ${partList(s.incoming || [])} of `, el("a", { href: `/shape/${s.donor}` }, s.donor), " in"] : "",
     s.label ? ` (label ${s.label})` : ""));
   const from = Object.entries(lin.parent_parts || {}).map(([p, ids]) =>
-    el("li", {}, el("a", { href: `/shape/${p}` }, p), `: parts [${ids.join(", ")}]`));
+    el("li", {}, el("a", { href: `/shape/${p}` }, p), `: this shape's parts ${partList(ids)}`));
   return el("div", {}, el("p", {}, `Generation ${lin.generation}, ${lin.operation} of `, ...parents),
-    el("p", { class: "note" }, "Exchanged groups (part ids of the parents):"), el("ul", {}, steps),
-    el("p", { class: "note" }, "Parts taken from each parent:"), el("ul", {}, from));
+    steps.length ? el("p", { class: "note" }, "Steps (each step's part ids are those of the shape they are taken from):") : null,
+    el("ul", {}, steps),
+    from.length ? el("p", { class: "note" }, "Parts taken from each parent (ids of this shape's parts; the parts table gives each one's original shape and part):") : null,
+    el("ul", {}, from));
+}
+
+function scoreRows(info) {
+  const body = document.querySelector("#scores tbody");
+  for (const s of info.scores) {
+    const met = info.theta !== null && s.score >= info.theta;
+    const row = el("tr", { class: (met ? "met" : "") + (s.counted ? " counted" : ""), "data-category": s.category,
+                           title: met ? `at least θ = ${info.theta}` : null },
+      el("td", {}, s.category), el("td", {}, fmt(s.score)), el("td", {}, s.counted ? "●" : ""),
+      el("td", { class: "why" }, s.why || ""),
+      el("td", {}, el("button", { class: "show", "data-category": s.category }, "show")));
+    row.querySelector("button").addEventListener("click", () => highlight(s, row));
+    body.append(row);
+  }
+}
+
+function scoresNote(info) {
+  if (info.status === "parent") return "No scores (an initial parent).";
+  if (!info.scores.length) return "No scores (the candidate was dropped before it was scored).";
+  return `s_p is the best score and s_m the number of scores at or above θ = ${info.theta} ` +
+    `among the categories of the shape's parents (marked ●: ${info.relevant.join(", ")}); ` +
+    "the other categories are scored too, for reference. Bold: at least θ. " +
+    "Click a category to show the partial shape behind its score.";
 }
 
 async function main() {
   try {
     await nav(null);
     const info = await getJSON(`/api/shape/${encodeURIComponent(sid)}`);
+    current = info;
     document.title = `FAME studio: ${sid}`;
     document.getElementById("summary").textContent = `${sid}: ${info.categories.join(", ")}` +
       (info.s_p !== null ? `; s_p ${fmt(info.s_p)}, s_m ${info.s_m} (θ ${info.theta})` : "");
+    const status = document.getElementById("status");
+    status.hidden = info.status !== "dropped";
+    status.textContent = `${sid} was dropped: ${info.reason}. ` +
+      (info.model ? "Its shape is shown as it was composed; it is not a parent anyone can pick."
+                  : "It was never composed, so there is no shape to show.");
     document.getElementById("legend").replaceChildren(legend(info.legend));
-    document.getElementById("download").href = info.model;
-    const body = document.querySelector("#scores tbody");
-    if (!info.scores.length) document.getElementById("scores-note").textContent = "No scores (an initial parent).";
-    else document.getElementById("scores-note").textContent = "Bold: at least θ. Click a category to show the partial shape behind its score.";
-    for (const s of info.scores) {
-      const met = info.theta !== null && s.score >= info.theta;
-      const row = el("tr", { class: met ? "met" : null, title: met ? `at least θ = ${info.theta}` : null },
-        el("td", {}, s.category), el("td", {}, fmt(s.score)),
-        el("td", {}, el("button", { class: "show", "data-category": s.category }, "show")));
-      row.querySelector("button").addEventListener("click", () => highlight(s, row));
-      body.append(row);
-    }
+    const download = document.getElementById("download");
+    download.hidden = !info.model;
+    if (info.model) download.href = info.model;
+    scoreRows(info);
+    document.getElementById("scores").hidden = !info.scores.length;
+    document.getElementById("scores-note").textContent = scoresNote(info);
     document.getElementById("lineage").replaceChildren(lineage(info));
     document.querySelector("#parts tbody").replaceChildren(...info.parts.map((p) => el("tr", {},
       el("td", {}, p.id), el("td", {}, p.name),
-      el("td", {}, el("span", { class: "swatch", style: `background:${css(p.rgb)}` }), p.label || "unlabeled"))));
-    const gltf = await new GLTFLoader().loadAsync(info.model);
-    gltf.scene.traverse((o) => {
-      if (o.isMesh) {
-        o.material = o.material.clone();
-        o.material.side = THREE.DoubleSide;
-        o.material.flatShading = true;
-        parts.set(Number(o.name.replace("part_", "")), o);
-      }
-    });
-    scene.add(gltf.scene);
-    frame(gltf.scene);
+      el("td", {}, el("span", { class: "swatch", style: `background:${css(p.rgb)}` }), p.label || "unlabeled"),
+      el("td", { class: "note" }, p.source ? `part ${p.source.part} of ${p.source.shape}` : ""))));
+    if (info.model) {
+      const gltf = await new GLTFLoader().loadAsync(info.model);
+      gltf.scene.traverse((o) => {
+        if (o.isMesh) {
+          o.material = o.material.clone();
+          o.material.side = THREE.DoubleSide;
+          o.material.flatShading = true;
+          parts.set(Number(o.name.replace("part_", "")), o);
+        }
+      });
+      scene.add(gltf.scene);
+      frame(gltf.scene);
+    }
     draw();
     window.studioReady = performance.now();
   } catch (err) { showError(err); }

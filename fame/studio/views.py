@@ -1,0 +1,204 @@
+"""What the studio's pages show, as JSON: a generation, a shape, the lineage.
+
+Each view reads a :class:`~fame.studio.folder.ResultsFolder` and says, beside
+every figure, what it counts and why (which categories s_p and s_m count, why
+a score is 0, whose part ids a lineage names, why shapes are ticked).
+"""
+
+from __future__ import annotations
+
+from ..errors import FameError
+from .folder import ResultsFolder
+
+#: Why the workflow took a generation's parents, by ``selected.json``'s ``by``.
+TAKEN_BY = {
+    "ranking": "the best ranked shape of each category first, then the best of the rest, "
+               "{keep} in all (evolution.keep)",
+    "user": "your picks in selections/gen{n}.txt",
+    "config": "every initial parent (evolution.parents)",
+}
+
+
+def out_of_date(folder: ResultsFolder, n: int) -> list:
+    """Why generation ``n`` is not what a run would make now (empty when it is): it was bred
+    from other parents than generation n-1's selection, or picks or constraints saved for it
+    have not been run yet."""
+    from ..evolution.selections import read_constraints
+
+    if n == 0:
+        return []
+    plan = folder.read(folder.generation_dir(n) / "crossover.json")
+    parents = folder.selected(n - 1).get("ids", [])
+    why = []
+    if plan.get("selected") != parents:
+        why.append(f"it was bred from other parents than generation {n - 1}'s selection")
+    picks = folder.user_file(f"gen{n - 1}.txt")
+    if picks is not None and picks != parents:
+        why.append(f"the picks saved for generation {n - 1} have not been run yet")
+    path = folder.selections / f"gen{n}.constraints.txt"
+    if path.is_file():
+        try:
+            saved = read_constraints(path)
+        except FameError:
+            saved = None
+        if saved != plan.get("constraints"):
+            why.append(f"the constraints saved for generation {n} have not been run yet")
+    return why
+
+
+def _parents_entries(folder: ResultsFolder) -> tuple:
+    from ..render import ordered_labels
+
+    graphs = {sid: folder.read(folder.root / "gen0" / "offspring" / f"{sid}.json")
+              for sid in folder.candidates(0)}  # the part graphs; no mesh is needed here
+    entries = [{"id": sid, "rank": None, "status": "parent", "s_p": None, "s_m": None,
+                "labels": sorted({p["label"] for p in g["parts"] if p.get("label")}),
+                "categories": g["categories"], "parents": [], "operation": None,
+                "validity": None} for sid, g in graphs.items()]
+    present = ordered_labels(p.get("label") for g in graphs.values() for p in g["parts"])
+    return entries, present, [], {"parents": len(graphs)}, []
+
+
+def _offspring_entries(folder: ResultsFolder, n: int) -> tuple:
+    from ..evolution.selections import VALID
+    from ..render import ordered_labels
+
+    summary = folder.summary(n)
+    ranked = {e["id"]: e for e in folder.read(folder.generation_dir(n) / "ranked.json")["shapes"]}
+    valid = [c for c in summary["shapes"] if c["status"] in VALID]
+    valid.sort(key=lambda c: (ranked[c["id"]]["rank"] if c["id"] in ranked else 10**9, c["id"]))
+    entries = [{"id": c["id"], "rank": ranked.get(c["id"], {}).get("rank"),
+                "status": c["status"], "s_p": c.get("s_p"), "s_m": c.get("s_m"),
+                "labels": c.get("labels", []),
+                "categories": [ranked[c["id"]]["category"]] if c["id"] in ranked else [],
+                "parents": c.get("parents", []), "operation": c.get("operation"),
+                "validity": c.get("validity")} for c in valid]
+    dropped = [{"id": c["id"], "reason": c["reason"], "kind": c.get("reason_kind"),
+                "parents": c.get("parents") or [c["target"], c["partner"]],
+                "operation": c.get("operation") or c["move"]["operation"],
+                "shape": bool(c.get("validity"))}
+               for c in summary["shapes"] if c["status"] == "dropped"]
+    present = ordered_labels(x for e in entries for x in e["labels"])
+    return (entries, present, summary.get("constraints", []), summary.get("statuses", {}),
+            dropped)
+
+
+def next_constraints(folder: ResultsFolder, n: int, schedule) -> dict:
+    """The labels the constraints box of generation n+1 starts from, and where they come from:
+    the file saved for it, else what generation n+1 was bred with, else the config's."""
+    saved = folder.user_file(f"gen{n + 1}.constraints.txt")
+    if saved is not None:
+        return {"labels": sorted(set(saved)),
+                "from": f"saved in selections/gen{n + 1}.constraints.txt"}
+    if n + 1 in folder.generations():
+        plan = folder.read(folder.generation_dir(n + 1) / "crossover.json")
+        return {"labels": plan.get("constraints", []),
+                "from": f"what generation {n + 1} was bred with (none saved for it)"}
+    labels = schedule(n + 1) if schedule else []
+    return {"labels": labels, "from": f"the config's evolution.constraints for generation "
+                                      f"{n + 1} (none saved for it)"}
+
+
+def generation(folder: ResultsFolder, n: int, schedule=None) -> dict:
+    """A generation's page: its valid offspring (ranked first), its dropped candidates with
+    their reasons, its picks and the next generation's constraints.
+
+    ``schedule`` maps a generation number to the config's constraints for it.
+    """
+    from ..render import label_colour, legend_entries
+    from ..vocab import LABELS
+
+    folder.generation_dir(n)
+    selected = folder.selected(n)
+    entries, present, constraints, counts, dropped = (
+        _parents_entries(folder) if n == 0 else _offspring_entries(folder, n))
+    chosen = set(selected.get("ids", []))
+    for e in entries:
+        e["selected"] = e["id"] in chosen
+        e["thumbnail"] = folder.thumbnail_url(n, e["id"])
+    by = selected.get("by")
+    made = folder.generations()
+    return {"generation": n, "generations": made, "constraints": constraints,
+            "counts": counts, "selected_by": by,
+            "selected_why": TAKEN_BY.get(by, "").format(keep=selected.get("keep"), n=n),
+            "stale_selection": selected.get("stale_selection"),
+            "tag": folder.summary(n).get("tag") if n else None,
+            "out_of_date": out_of_date(folder, n), "offspring": entries, "dropped": dropped,
+            "selection_file": folder.user_file(f"gen{n}.txt"),
+            "next_constraints": next_constraints(folder, n, schedule),
+            "next_made": n + 1 in made,
+            "next_out_of_date": out_of_date(folder, n + 1) if n + 1 in made else [],
+            "labels": [{"name": x, "rgb": list(label_colour(x))} for x in LABELS],
+            "legend": [{"name": name, "rgb": list(rgb)}
+                       for name, rgb in legend_entries(present)]}
+
+
+def _scores(folder: ResultsFolder, gen: int, sid: str, names: dict) -> tuple:
+    """The score rows of a shape's page, with what s_p and s_m count and why a score is 0."""
+    path = folder.root / f"gen{gen}" / "scores" / f"{sid}.json"
+    if not path.is_file():
+        return None, []
+    scores = folder.read(path)
+    relevant = set(scores.get("relevant") or scores["categories"])
+    rows = []
+    for cat, s in sorted(scores["categories"].items(), key=lambda kv: (-kv[1]["score"], kv[0])):
+        why = None
+        if not s.get("space_free", True):
+            blockers = s.get("space_blocked_by")
+            by = ", ".join(f"{p} ({names.get(p, 'unknown')})" for p in blockers or [])
+            why = ("its functional space is blocked" + (f" by parts {by}" if by else "")
+                   + " (section 4.2.3 of the thesis: a blocked space scores 0)")
+        rows.append({"category": cat, "score": s["score"], "whole": s.get("whole"),
+                     "parts": s.get("best_parts", []), "counted": cat in relevant,
+                     "space_free": s.get("space_free", True), "why": why})
+    return scores, rows
+
+
+def shape(folder: ResultsFolder, sid: str) -> dict:
+    """A shape's page: its parts with their colours and sources, its scores with what they
+    count, its partial shapes and lineage; a dropped candidate's reason."""
+    from ..render import label_colour, legend_entries, labels_present
+    from ..shape import load_shape
+
+    gen, entry = folder.locate(sid)
+    path = folder.shape_path(sid)
+    info = {"id": sid, "generation": gen, "status": entry["status"],
+            "reason": entry.get("reason"), "categories": [], "parts": [], "s_p": None,
+            "s_m": None, "theta": None, "scores": [], "relevant": [], "validity": None,
+            "legend": [], "model": None, "lineage": None}
+    if path is None:  # dropped before it was composed: the plan's move is all there is
+        info["lineage"] = {"generation": gen, "parents": [entry["target"], entry["partner"]],
+                           "operation": entry["move"]["operation"], "steps": [],
+                           "parent_parts": {}}
+        return info
+    shape = load_shape(path)
+    names = {p.id: p.name for p in shape.parts}
+    scores, rows = _scores(folder, gen, sid, names)
+    record_path = folder.root / f"gen{gen}" / "records" / f"{sid}.json"
+    record = folder.read(record_path) if record_path.is_file() else {}
+    files = folder.model_files(sid)
+    info.update(
+        categories=shape.categories, lineage=shape.lineage, validity=record.get("validity"),
+        parts=[{"id": p.id, "name": p.name, "label": p.label, "rgb": list(label_colour(p.label)),
+                "source": p.meta.get("source")} for p in shape.parts],
+        legend=[{"name": name, "rgb": list(rgb)}
+                for name, rgb in legend_entries(labels_present([shape]))],
+        model=f"/api/model/{sid}.glb?v={folder.version(*files)}")
+    if scores:
+        info.update(s_p=scores.get("s_p"), s_m=scores.get("s_m"), theta=scores.get("theta"),
+                    scores=rows, relevant=sorted(r["category"] for r in rows if r["counted"]))
+    return info
+
+
+def lineage(folder: ResultsFolder) -> dict:
+    """The whole evolution as a tree: every valid shape, its parents, and the picks."""
+    nodes, edges = [], []
+    for n in folder.generations():
+        view = generation(folder, n)
+        for e in view["offspring"]:
+            nodes.append({"id": e["id"], "generation": n, "rank": e["rank"],
+                          "status": e["status"], "selected": e["selected"],
+                          "s_p": e["s_p"], "thumbnail": e["thumbnail"]})
+            edges += [{"from": p, "to": e["id"]} for p in e["parents"]]
+    known = {x["id"] for x in nodes}
+    return {"nodes": nodes, "edges": [e for e in edges if e["from"] in known]}
