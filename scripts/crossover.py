@@ -1,4 +1,5 @@
-"""Snakemake adapter: a generation's crossover plan (the checkpoint)."""
+"""Snakemake adapter: a generation's crossover plan (the checkpoint), its ids tagged with the plan;
+a folder of another plan is moved to replaced/ first (fame.evolution.plans)."""
 from fame.workflow import run
 
 

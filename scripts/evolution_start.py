@@ -1,4 +1,5 @@
-"""Snakemake adapter: generation 0's selected.json (the initial parents, or the user's pick)."""
+"""Snakemake adapter: generation 0's selected.json (every initial parent as its population, and
+the parents taken: all, or the user's pick)."""
 from fame.workflow import run
 
 

@@ -1,4 +1,5 @@
-"""Snakemake adapter: the next generation's parents (selected.json)."""
+"""Snakemake adapter: the next generation's parents (selected.json, with the plan's tag; a pick of
+an earlier plan is not used, and it says so)."""
 from fame.workflow import run
 
 

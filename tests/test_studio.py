@@ -326,6 +326,7 @@ def run_from_page(web):
 
     d = web.driver
     d.find_element(By.ID, "run").click()
+    wait_for(lambda: not d.find_elements(By.ID, "next-link"))  # the last run's link goes
     seen = []
     for _ in range(1200):
         bar = d.find_element(By.ID, "progress")
@@ -396,7 +397,8 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         boxes[2].click()
         again = [boxes[1].get_attribute("data-id"), boxes[2].get_attribute("data-id")]
         d.find_element(By.ID, "save").click()
-        wait_for(lambda: "your picks" in d.find_element(By.ID, "pick-note").text)
+        wait_for(lambda: "wrote" in d.find_element(By.ID, "saved").text)
+        assert read_selection(project / "selections" / "gen1.txt", 1) == again
         assert "have not been run yet" in d.find_element(By.ID, "pick-note").text
         run_from_page(web)
         new = read(project / "results/gen2/candidates.json")

@@ -147,8 +147,9 @@ def adopt(gen_dir, generation: int, tag: str, digest: str, log=print) -> list:
         for folder in stale:
             _move(folder, log)
             moved.append(folder.name)
-    write_json(gen_dir / MARKER, {"format": "fame-plan/1", "generation": generation, "tag": tag,
-                                  "digest": digest})
+    data = {"format": "fame-plan/1", "generation": generation, "tag": tag, "digest": digest}
+    if marker(gen_dir) != data:  # unchanged, it stays untouched
+        write_json(gen_dir / MARKER, data)
     return moved
 
 

@@ -18,6 +18,8 @@ from ..errors import FameError
 
 #: What a shape id may look like (library ids, import ids, offspring ids ``genN_TAG_oNNNN``).
 ID_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]{0,99}")
+#: Offspring ids of a folder made before ids carried their plan's tag (until it is re-run).
+UNTAGGED_ID = re.compile(r"gen([1-9][0-9]*)_o[0-9]+")
 
 
 class StudioError(FameError):
@@ -132,7 +134,8 @@ class ResultsFolder:
         if not isinstance(sid, str) or not ID_PATTERN.fullmatch(sid):
             raise StudioError(f"{sid!r} is not a shape id", 400)
         match = OFFSPRING_ID.fullmatch(sid)
-        gen = int(match.group(1)) if match else 0
+        untagged = UNTAGGED_ID.fullmatch(sid)
+        gen = int((match or untagged).group(1)) if match or untagged else 0
         try:
             entry = self.candidates(gen).get(sid)
         except StudioError:

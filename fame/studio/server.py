@@ -74,11 +74,17 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     @app.errorhandler(StudioError)
     def refused(exc):
-        return jsonify(error=str(exc)), exc.status
+        return jsonify(error=known(str(exc))), exc.status
+
+    def known(message: str) -> str:
+        """An error as the user knows its files: relative to the workflow's folder."""
+        for root in (folder.root, workdir):
+            message = message.replace(f"{root}/", "")
+        return message
 
     @app.errorhandler(FameError)
     def bad_input(exc):
-        return jsonify(error=str(exc)), 400
+        return jsonify(error=known(str(exc))), 400
 
     @app.errorhandler(404)
     def not_found(exc):

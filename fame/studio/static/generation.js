@@ -76,6 +76,7 @@ function renderDropped() {
 }
 
 async function save() {
+  document.getElementById("saved").textContent = "";
   const ids = [...document.querySelectorAll(".pick-box:checked")].map((b) => b.dataset.id);
   const constraints = [...document.querySelectorAll(".label-box:checked")].map((b) => b.value);
   const out = await postJSON(`/api/generation/${n}/selection`, { ids, constraints });
@@ -110,6 +111,9 @@ async function follow() {
 }
 
 async function run() {
+  // the last run's state (and its link) goes at once: this is a new run
+  document.getElementById("run").disabled = true;
+  document.getElementById("run-state").textContent = "saving, then starting the run";
   await save();
   showRun(await postJSON("/api/run", { generation: n + 1 }));
   setTimeout(follow, 500);
@@ -128,5 +132,8 @@ async function main() {
 }
 
 document.getElementById("save").addEventListener("click", () => save().catch(showError));
-document.getElementById("run").addEventListener("click", () => run().catch(showError));
+document.getElementById("run").addEventListener("click", () => run().catch((err) => {
+  document.getElementById("run").disabled = false;
+  showError(err);
+}));
 main();
