@@ -456,8 +456,8 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("select", help="pick the parents of the next generation: write "
                                       "selections/genN.txt")
     s.add_argument("generation", type=int, help="N: the generation the ids belong to")
-    s.add_argument("ids", nargs="+", help="offspring ids of generation N (genN_oNNNN; for "
-                                          "N = 0, initial parent ids)")
+    s.add_argument("ids", nargs="+", help="offspring ids of generation N (genN_PLAN_oNNNN; "
+                                          "for N = 0, initial parent ids)")
     s.add_argument("--selections", default="selections", help="the selections folder")
     s.add_argument("--results", default="results", help="the results folder, to check the ids")
     s.add_argument("--constraints", nargs="*", default=None, metavar="LABEL",

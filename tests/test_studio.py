@@ -136,8 +136,8 @@ def test_pages_say_what_scores_count_why_shapes_are_ticked_and_what_was_dropped(
     assert [d["id"] for d in view["dropped"]] == [c["id"] for c in dropped]
     assert [d["reason"] for d in view["dropped"]] == [c["reason"] for c in dropped]
     assert view["next_constraints"] == {
-        "labels": [], "from": "the config's evolution.constraints for generation 2 (none "
-                              "saved for it)"}
+        "labels": [], "from": "the config's evolution.constraints for generation 2; none "
+                              "is saved for it"}
     # a dropped candidate has a page that says why, with its shape where it was composed
     for c in dropped:
         info = client.get(f"/api/shape/{c['id']}").get_json()

@@ -93,10 +93,10 @@ def next_constraints(folder: ResultsFolder, n: int, schedule) -> dict:
     if n + 1 in folder.generations():
         plan = folder.read(folder.generation_dir(n + 1) / "crossover.json")
         return {"labels": plan.get("constraints", []),
-                "from": f"what generation {n + 1} was bred with (none saved for it)"}
+                "from": f"what generation {n + 1} was bred with; none is saved for it"}
     labels = schedule(n + 1) if schedule else []
     return {"labels": labels, "from": f"the config's evolution.constraints for generation "
-                                      f"{n + 1} (none saved for it)"}
+                                      f"{n + 1}; none is saved for it"}
 
 
 def generation(folder: ResultsFolder, n: int, schedule=None) -> dict:
@@ -146,8 +146,8 @@ def _scores(folder: ResultsFolder, gen: int, sid: str, names: dict) -> tuple:
         if not s.get("space_free", True):
             blockers = s.get("space_blocked_by")
             by = ", ".join(f"{p} ({names.get(p, 'unknown')})" for p in blockers or [])
-            why = ("its functional space is blocked" + (f" by parts {by}" if by else "")
-                   + " (section 4.2.3 of the thesis: a blocked space scores 0)")
+            which = f"part{'s' if len(blockers or []) > 1 else ''} {by}"
+            why = "space blocked" + (f" by {which}" if by else "")
         rows.append({"category": cat, "score": s["score"], "whole": s.get("whole"),
                      "parts": s.get("best_parts", []), "counted": cat in relevant,
                      "space_free": s.get("space_free", True), "why": why})

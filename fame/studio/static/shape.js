@@ -90,7 +90,7 @@ function scoreRows(info) {
     const met = info.theta !== null && s.score >= info.theta;
     const row = el("tr", { class: (met ? "met" : "") + (s.counted ? " counted" : ""), "data-category": s.category,
                            title: met ? `at least θ = ${info.theta}` : null },
-      el("td", {}, s.category), el("td", {}, fmt(s.score)), el("td", {}, s.counted ? "●" : ""),
+      el("td", {}, s.category), el("td", {}, fmt(s.score)), el("td", { class: "counted" }, s.counted ? "●" : ""),
       el("td", { class: "why" }, s.why || ""),
       el("td", {}, el("button", { class: "show", "data-category": s.category }, "show")));
     row.querySelector("button").addEventListener("click", () => highlight(s, row));
@@ -103,7 +103,9 @@ function scoresNote(info) {
   if (!info.scores.length) return "No scores (the candidate was dropped before it was scored).";
   return `s_p is the best score and s_m the number of scores at or above θ = ${info.theta} ` +
     `among the categories of the shape's parents (marked ●: ${info.relevant.join(", ")}); ` +
-    "the other categories are scored too, for reference. Bold: at least θ. " +
+    "the other categories are scored too, for reference. Bold: at least θ. A category whose " +
+    "functional space other parts block scores 0 (the thesis's section 4.2.3); the last column " +
+    "names those parts. " +
     "Click a category to show the partial shape behind its score.";
 }
 
