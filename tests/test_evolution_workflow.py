@@ -276,6 +276,8 @@ def assert_one_plan(gen_dir):
             k = int(sid)
             assert k < len(plan_shards), rel
             assert [r["id"] for r in read(path)["records"]] == plan_shards[k]
+        elif rel.parts[0] == "thumbs" and rel.name == ".snakemake_timestamp":
+            continue  # Snakemake's mark of a directory() output
         elif rel.parts[0] in ("offspring", "scores", "lfd", "thumbs"):
             assert sid in valid, rel
         elif rel.parts[0] == "rejected":

@@ -401,6 +401,8 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         assert read_selection(project / "selections" / "gen1.txt", 1) == again
         assert "have not been run yet" in d.find_element(By.ID, "pick-note").text
         run_from_page(web)
+        # the page shows what the run made without a reload
+        wait_for(lambda: "was bred from these" in d.find_element(By.ID, "pick-note").text)
         new = read(project / "results/gen2/candidates.json")
         assert new["tag"] != old["tag"] and read(
             project / "results/gen2/crossover.json")["selected"] == again

@@ -72,7 +72,7 @@ function renderDropped() {
     el("td", {}, el("a", { href: `/shape/${d.id}` }, d.id)),
     el("td", {}, d.reason),
     el("td", {}, d.parents.flatMap((p, i) => [i ? " × " : "", el("a", { href: `/shape/${p}` }, p)]), ` (${d.operation})`),
-    el("td", { class: "note" }, d.shape ? "its shape can be opened" : "never composed"))));
+    el("td", { class: "note" }, d.shape ? "open it to see its shape" : "dropped in the plan: no shape kept"))));
 }
 
 async function save() {
@@ -104,10 +104,20 @@ function showRun(s) {
   }
 }
 
+let followed = false;  // a run was seen going: when it ends, the page shows what it made
+
 async function follow() {
   const s = await getJSON("/api/run");
   showRun(s);
-  if (s.state === "running") setTimeout(follow, 500);
+  if (s.state === "running") {
+    followed = true;
+    setTimeout(follow, 500);
+  } else if (followed) {
+    followed = false;
+    await nav(n);
+    view = await getJSON(`/api/generation/${n}`);
+    render();
+  }
 }
 
 async function run() {
