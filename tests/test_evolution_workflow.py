@@ -290,7 +290,8 @@ def assert_one_plan(gen_dir):
 def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
     res = workdir / "results"
     write_config(workdir, generations=3)
-    run = snakemake(workdir, *targets(3))
+    wanted = [*targets(3), *(f"results/gen{n}/thumbs" for n in (1, 2, 3))]
+    run = snakemake(workdir, *wanted)
     assert run.returncode == 0, run.stderr[-3000:]
     first = {n: assert_one_plan(res / f"gen{n}") for n in (1, 2, 3)}
     before = shape_digests(res)
@@ -310,7 +311,7 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
     pick = pick_again(ranked_pick)
     cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
            "--directory", str(workdir), "--configfile", str(workdir / "config.yaml"),
-           "--cores", "2", *targets(3)]
+           "--cores", "2", *wanted]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     old_tag = first[2][0]
@@ -326,7 +327,7 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
     assert not (res / "gen3").exists()  # made from the old generation 2: moved away first
     assert read(res / "replaced" / f"gen2_{old_tag}" / "candidates.json")["tag"] == old_tag
     assert snakemake(workdir, "--unlock").returncode == 0
-    run = snakemake(workdir, *targets(3), "--rerun-incomplete")
+    run = snakemake(workdir, *wanted, "--rerun-incomplete")
     assert run.returncode == 0, run.stderr[-3000:]
     assert read(res / "gen1" / "selected.json")["ids"] == pick
     assert {k: v for k, v in mtimes(res / "gen1").items() if k != "selected.json"} == {
@@ -336,7 +337,7 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
 
     # Once more, without a kill: another pick re-plans generations 2 and 3 again.
     pick_again(ranked_pick, pick)
-    run = snakemake(workdir, *targets(3))
+    run = snakemake(workdir, *wanted)
     assert run.returncode == 0, run.stderr[-3000:]
     third = {n: assert_one_plan(res / f"gen{n}") for n in (2, 3)}
     for n in (2, 3):
