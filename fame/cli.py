@@ -282,6 +282,15 @@ def cmd_compare(args):
         sys.exit(1)
 
 
+def cmd_audit(args):
+    from .evolution.audit import summary_line, write_audit
+
+    data = write_audit(args.results, args.out, args.shown,
+                       log=(lambda m: None) if args.json else print)
+    print(json.dumps({k: v for k, v in data.items() if k != "shapes"}) if args.json
+          else summary_line(data))
+
+
 def cmd_studio(args):
     from .studio.server import create_app, serve
 
@@ -473,6 +482,14 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=cmd_compare)
 
+    s = sub.add_parser("audit", help="measure the shapes an evolution shows first on their "
+                                     "meshes: overlaps, part scales, seat space, clones")
+    s.add_argument("results", nargs="?", default="results", help="the evolution's results folder")
+    s.add_argument("--shown", type=int, default=24, help="how many of evolved/ranked.json")
+    s.add_argument("--out", default=None, help="where to write (RESULTS/evolved/audit.json)")
+    s.add_argument("--json", action="store_true", help="the summary as one line of JSON")
+    s.set_defaults(func=cmd_audit)
+
     s = sub.add_parser("studio", help="steer the evolution from the browser: a local web page "
                                       "over the results folder")
     s.add_argument("--port", type=int, default=8765, help="port (0: any free one)")
@@ -557,9 +574,10 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
-    s.add_argument("what", choices=["contacts", "models", "upright"],
+    s.add_argument("what", choices=["contacts", "models", "upright", "clones"],
                    help="upright: accuracy of the up-axis detector on held-out library shapes "
-                        "and the IKEA models")
+                        "and the IKEA models; clones: the clone threshold against library "
+                        "shapes")
     s.add_argument("--data", default=None, help="folder of real models (default: the IKEA data)")
     s.add_argument("--models", default=None, help="folder of CATEGORY.npz (for `models`)")
     s.add_argument("--out", default=None, help="folder for the evaluation's PNGs")

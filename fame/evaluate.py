@@ -250,11 +250,16 @@ def fit_upright(count=None, log=None) -> dict:
 
 
 def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=False) -> dict:
-    """Run the evaluation ``what`` (``contacts``, ``models`` or ``upright``)."""
+    """Run the evaluation ``what`` (``contacts``, ``models``, ``upright`` or ``clones``)."""
     import sys
 
     def log(line):
         print(line, file=sys.stderr)
+
+    if what == "clones":
+        from .evolution.clones import calibrate
+
+        return calibrate(count or 10, seed, log=log)
 
     if what == "models":
         if models is None:

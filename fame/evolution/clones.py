@@ -1,0 +1,93 @@
+"""Clones: how near one shape's surface lies to another's.
+
+Two shapes are *clones* when their surface Chamfer distance (:func:`chamfer`:
+2048 points of each surface against 20000 of the other's, the mean of the two
+one-sided mean distances) is below :data:`THRESHOLD` (1.2%) of the first
+shape's box diagonal. The dense target keeps sampling noise out: two samples
+of one surface measure 0.40% (median; at most 0.63%) of the diagonal, where two
+2048-point samples would measure 1.2%, the threshold itself. Against the
+library (``fame eval clones``: 10 shapes of each of the 16 kinds of seed 1),
+the nearest other shape of a kind lies a median 2.1% away, and 29 of the 160
+lie under the threshold (coat stands, cribs, rocking horses, sofas: kinds whose
+variants differ by centimetres). ``fame audit`` measures the shown shapes with
+it (:mod:`fame.evolution.audit`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Chamfer distance, as a share of the box diagonal, under which two shapes are clones.
+THRESHOLD = 0.012
+#: Points sampled on each surface: the first QUERIES of them are measured against all of the
+#: other's (a dense target keeps the sampling noise of a 2048-point measure out of it).
+DENSE, QUERIES = 20000, 2048
+
+
+def dense_points(shape, seed: int = 0) -> np.ndarray:
+    """:data:`DENSE` area-uniform points on a shape's surface (seeded)."""
+    import trimesh
+
+    return np.asarray(trimesh.sample.sample_surface(shape.mesh(), DENSE, seed=seed)[0])
+
+
+def chamfer(a, b, diagonal: float) -> float:
+    """Surface Chamfer distance of two dense samples over ``diagonal``: the mean of the two
+    one-sided mean distances from :data:`QUERIES` points of one to all points of the other."""
+    from scipy.spatial import cKDTree
+
+    d_ab = cKDTree(b).query(a[:QUERIES])[0].mean()
+    d_ba = cKDTree(a).query(b[:QUERIES])[0].mean()
+    return float((d_ab + d_ba) / 2 / diagonal)
+
+
+def diagonal(points) -> float:
+    """The box diagonal of a point set."""
+    return float(np.linalg.norm(np.ptp(np.asarray(points), axis=0)))
+
+
+def nearest(points, others: dict):
+    """``(id, distance)`` of the nearest of ``others`` (id -> dense points) by :func:`chamfer`
+    over ``points``' diagonal; ``(None, inf)`` when there are none."""
+    diag = diagonal(points)
+    best = (None, float("inf"))
+    for sid, pts in others.items():
+        d = chamfer(points, pts, diag)
+        if (d, sid or "") < (best[1], best[0] or ""):
+            best = (sid, d)
+    return best
+
+
+def calibrate(count: int = 10, seed: int = 1, kinds=None, log=print) -> dict:
+    """The clone threshold against the library (``fame eval clones``).
+
+    For ``count`` library shapes of each kind drawn with ``seed``: the Chamfer
+    distance of each shape to a second sample of its own surface (the measure's
+    noise floor), and to the nearest other shape of its kind (how close two
+    different shapes come). :data:`THRESHOLD` should lie between the two.
+    """
+    from ..library import KINDS, generate
+
+    floor, nearest_other, per_kind = [], [], {}
+    for kind in kinds or KINDS:
+        shapes = [generate(kind, seed, i) for i in range(count)]
+        points = [dense_points(s) for s in shapes]
+        again = [dense_points(s, seed=1) for s in shapes]
+        own = [chamfer(p, q, diagonal(p)) for p, q in zip(points, again)]
+        near = [min(chamfer(p, q, diagonal(p)) for j, q in enumerate(points) if j != i)
+                for i, p in enumerate(points)]
+        floor += own
+        nearest_other += near
+        per_kind[kind] = {"noise_max": round(max(own), 5), "nearest_min": round(min(near), 5),
+                          "nearest_median": round(float(np.median(near)), 5)}
+        log(f"{kind}: noise floor at most {max(own):.4f}, nearest other shape at least "
+            f"{min(near):.4f} (median {np.median(near):.4f})")
+    return {"threshold": THRESHOLD, "count": count, "seed": seed, "dense": DENSE,
+            "queries": QUERIES,
+            "noise_median": round(float(np.median(floor)), 5),
+            "noise_max": round(max(floor), 5),
+            "nearest_min": round(min(nearest_other), 5),
+            "nearest_p5": round(float(np.percentile(nearest_other, 5)), 5),
+            "nearest_median": round(float(np.median(nearest_other)), 5),
+            "below_threshold": sum(d < THRESHOLD for d in nearest_other),
+            "pairs": len(nearest_other), "per_kind": per_kind}

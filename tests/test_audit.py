@@ -1,0 +1,69 @@
+"""``fame audit``'s measures on small shapes whose answers are known: overlapping parts of two
+original shapes, a part scaled or squashed against its source, a board over a seat, a clone."""
+
+import pytest
+
+from fame.evolution import audit as A
+from fame.library.primitives import box
+from fame.shape import Part, Shape
+
+
+def shape_of(sid, boxes, sources=None, labels=None):
+    """A shape of boxes; ``sources`` maps a part to its original ``(shape, part)``."""
+    parts = []
+    for k in range(len(boxes)):
+        meta = {}
+        if sources and k in sources:
+            meta["source"] = {"shape": sources[k][0], "part": sources[k][1]}
+        parts.append(Part(k, "board", (labels or {}).get(k), None, meta))
+    return Shape.from_part_meshes(sid, [], parts, [box(lo, hi) for lo, hi in boxes])
+
+
+def test_overlap_is_the_share_of_the_smaller_part_inside_a_part_of_another_origin():
+    a = ([0, 0, 0], [1, 1, 1])
+    half_in = ([0.5, 0, 0], [1.5, 1, 1])  # half of it inside a
+    s = shape_of("x", [a, half_in], {0: ("p", 0), 1: ("q", 0)})
+    worst = A.worst_overlap(s, A.solids(s))
+    assert sorted(worst["parts"]) == [0, 1] and worst["share"] == pytest.approx(0.5, abs=0.03)
+    same = shape_of("y", [a, half_in], {0: ("p", 0), 1: ("p", 1)})  # one origin: no check
+    assert A.worst_overlap(same, A.solids(same))["share"] == 0
+    touching = shape_of("z", [a, ([1, 0, 0], [2, 1, 1])], {0: ("p", 0), 1: ("q", 0)})
+    assert A.worst_overlap(touching, A.solids(touching))["share"] == 0
+    panel = shape_of("w", [a, ([0.2, 0.2, 0.5], [0.8, 0.8, 0.51])], {0: ("p", 0), 1: ("q", 0)})
+    assert A.worst_overlap(panel, A.solids(panel))["share"] == 1.0  # a thin panel sunk inside
+
+
+def test_scale_and_aspect_against_the_source_part():
+    source = shape_of("p", [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 0.1, 1])])
+    child = shape_of("c", [([0, 0, 0], [3, 3, 0.3]), ([0, 0, 0], [0.1, 0.1, 0.2])],
+                     {0: ("p", 0), 1: ("p", 1)})
+    out = {c["part"]: c for c in A.scale_changes(child, {"p": source}.get)}
+    assert out[0]["uniform"] == pytest.approx(3.0, rel=1e-6) and out[0]["aspect"] == pytest.approx(1)
+    assert out[1]["uniform"] == pytest.approx(0.2 ** (1 / 3), rel=1e-3)
+    assert out[1]["aspect"] == pytest.approx(5.0, rel=1e-6)  # squashed: only its height
+
+
+def test_the_space_above_a_seat_counts_what_fills_it():
+    seat = ([0, 0, 0.4], [0.5, 0.5, 0.45])
+    legs = ([0, 0, 0], [0.05, 0.05, 0.4])
+    free = shape_of("free", [seat, legs], labels={0: "sitting"})
+    board = shape_of("board", [seat, legs, ([0, 0, 0.6], [0.5, 0.5, 1.2])],
+                     labels={0: "sitting"})
+    thin = shape_of("thin", [seat, legs, ([0, 0, 0.8], [0.5, 0.25, 0.805])],  # half covered
+                    labels={0: "sitting"})
+    for s, low, high in ((free, 0.0, 0.0), (board, 1.0, 1.0), (thin, 0.4, 0.6)):
+        fill = A.seat_spaces(s, A.solids(s))
+        assert len(fill) == 1 and low <= fill[0]["fill"] <= high, fill
+
+
+def test_a_clone_is_near_and_another_shape_is_not():
+    chair = shape_of("a", [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1])])
+    moved = shape_of("b", [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1.01])])
+    other = shape_of("c", [([0, 0, 0], [1, 1, 0.1]), ([0.9, 0, 0], [1, 1, 1])])
+    from fame.evolution.clones import chamfer, diagonal
+
+    pa, pb, pc = (A.surface_points(s) for s in (chair, moved, other))
+    diag = diagonal(pa)
+    assert chamfer(pa, pb, diag) < A.LIMITS["chamfer"] < chamfer(pa, pc, diag)
+    m, _ = A.measure(moved, {}.get, {"a": (chair, pa)}, {})
+    assert m["nearest_parent"]["id"] == "a" and not m["passes"]["distinct"] and not m["pass"]
