@@ -306,7 +306,11 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
         (workdir / "selections" / "gen1.txt").write_text("\n".join(pick) + "\n")
         return pick
 
-    # A new pick of generation 1, and a hard kill while generation 2's new plan is being made.
+    # A pick of generation 2 (of its first plan), then a new pick of generation 1, and a hard
+    # kill while generation 2's new plan is being made.
+    old_gen2 = sorted(first[2][2])[:2]
+    (workdir / "selections").mkdir(exist_ok=True)
+    (workdir / "selections" / "gen2.txt").write_text("\n".join(old_gen2) + "\n")
     ranked_pick = read(res / "gen1" / "selected.json")["ids"]
     pick = pick_again(ranked_pick)
     cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
@@ -334,6 +338,9 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
         k: v for k, v in gen1_files.items() if k != "selected.json"}
     second = {n: assert_one_plan(res / f"gen{n}") for n in (2, 3)}
     assert read(res / "gen2" / "crossover.json")["selected"] == pick
+    chosen = read(res / "gen2" / "selected.json")  # the pick of the old plan is not used
+    assert chosen["by"] == "ranking" and first[2][0] in chosen["stale_selection"]
+    assert not set(chosen["ids"]) & set(old_gen2)
 
     # Once more, without a kill: another pick re-plans generations 2 and 3 again.
     pick_again(ranked_pick, pick)
