@@ -160,6 +160,26 @@ def test_pages_say_what_scores_count_why_shapes_are_ticked_and_what_was_dropped(
     assert all(p["source"]["shape"] in info["lineage"]["parents"] for p in parts.values())
 
 
+def test_the_shape_page_says_what_the_audit_found(project):
+    import shutil
+
+    from fame.evolution.audit import write_audit
+
+    client = app_of(project)
+    sid = read(project / "results/gen1/ranked.json")["shapes"][0]["id"]
+    assert client.get(f"/api/shape/{sid}").get_json()["audit"] is None  # not measured yet
+    (project / "results/evolved").mkdir()
+    shutil.copy(project / "results/gen1/ranked.json", project / "results/evolved/ranked.json")
+    data = write_audit(project / "results", log=lambda m: None)
+    measured = next(m for m in data["shapes"] if m["id"] == sid)
+    audit = client.get(f"/api/shape/{sid}").get_json()["audit"]
+    assert audit["pass"] == measured["pass"] and audit["rank"] == 1
+    assert [c["check"] for c in audit["checks"]] == ["overlap", "scale", "seat_space", "distinct"]
+    assert [c["pass"] for c in audit["checks"]] == [measured["passes"][c["check"]]
+                                                    for c in audit["checks"]]
+    assert all(c["found"] and c["limit"] for c in audit["checks"])
+
+
 def test_a_blocked_space_names_the_parts_that_block_it(evolved):
     from fame.functionality.matching import match_shape, scores_artefact
     from fame.functionality.properties import ShapeProperties

@@ -165,7 +165,7 @@ def shape(folder: ResultsFolder, sid: str) -> dict:
     info = {"id": sid, "generation": gen, "status": entry["status"],
             "reason": entry.get("reason"), "categories": [], "parts": [], "s_p": None,
             "s_m": None, "theta": None, "scores": [], "relevant": [], "validity": None,
-            "legend": [], "model": None, "lineage": None}
+            "legend": [], "model": None, "lineage": None, "audit": None}
     if path is None:  # dropped before it was composed: the plan's move is all there is
         info["lineage"] = {"generation": gen, "parents": [entry["target"], entry["partner"]],
                            "operation": entry["move"]["operation"], "steps": [],
@@ -187,7 +187,43 @@ def shape(folder: ResultsFolder, sid: str) -> dict:
     if scores:
         info.update(s_p=scores.get("s_p"), s_m=scores.get("s_m"), theta=scores.get("theta"),
                     scores=rows, relevant=sorted(r["category"] for r in rows if r["counted"]))
+    info["audit"] = audited(folder, sid)
     return info
+
+
+def audited(folder: ResultsFolder, sid: str) -> dict | None:
+    """What ``fame audit`` measured of a shape (``evolved/audit.json``), in words per check;
+    ``None`` where the audit has not measured it (it measures the shapes shown first)."""
+    path = folder.root / "evolved" / "audit.json"
+    if not path.is_file():
+        return None
+    data = folder.read(path)
+    m = next((x for x in data["shapes"] if x["id"] == sid), None)
+    if m is None:
+        return None
+    limits, scale, seat = data["limits"], m["scale"], m["seat_space"]["worst"]
+    near = [x for x in (m["nearest_parent"], m["nearest_shown"]) if x]
+    closest = min(near, key=lambda x: x["chamfer"]) if near else None
+    overlap = m["overlap"]
+    found = {
+        "overlap": f"{100 * overlap['share']:.0f}% of part {overlap['parts'][0]} lies inside "
+                   f"part {overlap['parts'][1]} (of {overlap['origins'][1]})"
+                   if overlap["parts"] else "no parts of different origins overlap",
+        "scale": "no part from another shape" if scale["lowest"] is None else
+                 f"parts scaled {scale['lowest']:.2f} to {scale['highest']:.2f} times their "
+                 f"source, aspect changed up to {scale['aspect']:.1f} times",
+        "seat_space": "no seat or bed" if seat is None else
+                      f"{100 * seat:.0f}% of the space above a seat or bed is covered",
+        "distinct": "nothing to compare" if closest is None else
+                    f"{100 * closest['chamfer']:.2f}% of the diagonal from {closest['id']}"}
+    limit = {"overlap": f"at most {100 * limits['overlap']:.0f}%",
+             "scale": f"{limits['scale_low']} to {limits['scale_high']}, aspect at most "
+                      f"{limits['aspect']:.0f}",
+             "seat_space": f"at most {100 * limits['seat_fill']:.0f}%",
+             "distinct": f"at least {100 * limits['chamfer']:.1f}%"}
+    return {"rank": m["rank"], "pass": m["pass"],
+            "checks": [{"check": c, "pass": m["passes"][c], "found": found[c], "limit": limit[c]}
+                       for c in ("overlap", "scale", "seat_space", "distinct")]}
 
 
 def lineage(folder: ResultsFolder) -> dict:

@@ -98,6 +98,17 @@ function scoreRows(info) {
   }
 }
 
+function showAudit(audit) {
+  document.getElementById("audit-note").textContent = audit
+    ? `fame audit measured it as shown #${audit.rank} of the evolved gallery: ` +
+      (audit.pass ? "it passes every check." : "it fails the checks marked ✗.")
+    : "Not measured: fame audit RESULTS measures the shapes the evolved gallery shows first.";
+  document.querySelector("#audit tbody").replaceChildren(...(audit ? audit.checks : []).map((c) =>
+    el("tr", { class: c.pass ? null : "failed", "data-check": c.check },
+      el("td", {}, c.pass ? "✓" : "✗"), el("td", {}, c.check.replace("_", " ")),
+      el("td", {}, c.found), el("td", { class: "note" }, c.limit))));
+}
+
 function scoresNote(info) {
   if (info.status === "parent") return "No scores (an initial parent).";
   if (!info.scores.length) return "No scores (the candidate was dropped before it was scored).";
@@ -129,6 +140,7 @@ async function main() {
     scoreRows(info);
     document.getElementById("scores").hidden = !info.scores.length;
     document.getElementById("scores-note").textContent = scoresNote(info);
+    showAudit(info.audit);
     document.getElementById("lineage").replaceChildren(lineage(info));
     document.querySelector("#parts tbody").replaceChildren(...info.parts.map((p) => el("tr", {},
       el("td", {}, p.id), el("td", {}, p.name),
