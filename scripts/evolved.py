@@ -1,4 +1,5 @@
-"""Snakemake adapter: the union of the generations, its gallery, lineage and statistics."""
+"""Snakemake adapter: the evolved union (ranked, without clones of a parent or of a better
+ranked shape), its gallery, lineage picture and statistics."""
 from fame.workflow import run
 
 

@@ -67,3 +67,21 @@ def test_a_clone_is_near_and_another_shape_is_not():
     assert chamfer(pa, pb, diag) < A.LIMITS["chamfer"] < chamfer(pa, pc, diag)
     m, _ = A.measure(moved, {}.get, {"a": (chair, pa)}, {})
     assert m["nearest_parent"]["id"] == "a" and not m["passes"]["distinct"] and not m["pass"]
+
+
+def test_the_evolved_union_leaves_out_clones_of_a_parent_and_of_a_better_shape():
+    from fame.evolution.evolved import distinct
+
+    table = [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1])]
+    shapes = {
+        "p": shape_of("p", table),
+        "a": shape_of("a", [table[0], ([0, 0, 0], [0.1, 1, 1.005])]),  # its parent, again
+        "b": shape_of("b", [table[0], ([0.9, 0, 0], [1, 1, 1])]),
+        "c": shape_of("c", [table[0], ([0.9, 0, 0], [1, 1, 1.004])]),  # b, again
+    }
+    nodes = {"p": {"parents": []}, "a": {"parents": ["p"]}, "b": {"parents": ["p"]},
+             "c": {"parents": ["p"]}}
+    ranked = [{"id": i, "rank": k + 1} for k, i in enumerate(["a", "b", "c"])]
+    kept, clones = distinct(ranked, nodes, shapes.get)
+    assert [e["id"] for e in kept] == ["b"] and "rank" not in kept[0]
+    assert clones["a"]["clone_of"] == "p" and clones["c"]["clone_of"] == "b"

@@ -178,6 +178,9 @@ def test_the_shape_page_says_what_the_audit_found(project):
     assert [c["pass"] for c in audit["checks"]] == [measured["passes"][c["check"]]
                                                     for c in audit["checks"]]
     assert all(c["found"] and c["limit"] for c in audit["checks"])
+    ranked = project / "results/evolved/ranked.json"  # another union: the audit is stale
+    ranked.write_text(ranked.read_text().replace('"by"', '"by" ', 1))
+    assert client.get(f"/api/shape/{sid}").get_json()["audit"] is None
 
 
 def test_a_blocked_space_names_the_parts_that_block_it(evolved):

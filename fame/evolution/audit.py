@@ -290,7 +290,11 @@ def audit(results, shown: int = 24, log=print) -> dict:
         log(f"[{k}/{len(entries)}] {e['id']}: {'passes' if m['pass'] else 'fails ' + ', '.join(failed)}")
     counts = {c: sum(not m["passes"][c] for m in measured) for c in
               ("overlap", "scale", "seat_space", "distinct")}
-    return {"format": "fame-audit/1", "results": str(results), "shown": len(measured),
+    import hashlib
+
+    ranked_digest = hashlib.sha256(ranked_path.read_bytes()).hexdigest()
+    return {"format": "fame-audit/1", "results": str(results), "ranked": ranked_digest,
+            "shown": len(measured),
             "limits": LIMITS, "voxels": VOXELS,
             "pass": sum(m["pass"] for m in measured), "failed_by_check": counts,
             "shapes": measured}

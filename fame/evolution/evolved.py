@@ -2,7 +2,9 @@
 
 :func:`write_evolved` ranks every generation's diverse offspring together
 (an offspring made again in a later generation, same parts from the same
-sources, counts once, at its first appearance), draws the gallery and the
+sources, counts once, at its first appearance; a clone of one of its parents or
+of a better ranked shape, :mod:`fame.evolution.clones`, is left out and listed
+in ``stats.json``'s ``clones``), draws the gallery and the
 lineage picture of the best ones, and writes ``stats.json``, the analogue of
 the seed's table 6.1: shapes, part groups and labels of the initial
 population, candidates and offspring per generation, the share of valid
@@ -52,6 +54,33 @@ def breaks_symmetry(child: dict, parents: dict) -> bool:
         if any(0 < kept[name] < n for name, n in total.items() if n > 1):
             return True
     return False
+
+
+def distinct(ranked: list, nodes: dict, shape) -> tuple:
+    """The ranked entries that are clones of neither a parent nor a better ranked entry
+    (:mod:`fame.evolution.clones`), and the others: id -> ``{"clone_of", "chamfer"}``.
+
+    ``shape(id)`` loads a shape of ``nodes`` (every entry and parent).
+    """
+    from . import clones
+
+    points = {}
+
+    def dense(sid):
+        if sid not in points:
+            points[sid] = clones.dense_points(shape(sid))
+        return points[sid]
+
+    kept, left = [], {}
+    for e in ranked:
+        near = {p: dense(p) for p in nodes[e["id"]]["parents"] if p in nodes}
+        near.update({k["id"]: dense(k["id"]) for k in kept})
+        other, distance = clones.nearest(dense(e["id"]), near)
+        if other is not None and distance < clones.THRESHOLD:
+            left[e["id"]] = {"clone_of": other, "chamfer": round(distance, 5)}
+        else:
+            kept.append({k: v for k, v in e.items() if k != "rank"})
+    return kept, left
 
 
 def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, out, shown: int,
@@ -105,16 +134,18 @@ def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, ou
                                          for i in valid) / len(valid), 3) if valid else None,
             "selected": chosen["ids"], "selected_by": chosen["by"],
             "symmetry_breaking": round(breaking / len(valid), 3) if valid else None})
-    ranked = {"format": "fame-ranked/1", "by": rank_by, "shapes": rank(entries, rank_by)}
-    validate(ranked, "ranked", out.ranked)
-    write_json(out.ranked, ranked)
-    top = ranked["shapes"][:shown]
     meshes = {}
 
     def shape(sid):
         if sid not in meshes:
             meshes[sid] = load_shape(nodes[sid]["path"])
         return meshes[sid]
+
+    kept, clones = distinct(rank(entries, rank_by), nodes, shape)
+    ranked = {"format": "fame-ranked/1", "by": rank_by, "shapes": rank(kept, rank_by)}
+    validate(ranked, "ranked", out.ranked)
+    write_json(out.ranked, ranked)
+    top = ranked["shapes"][:shown]
 
     if top:
         render_gallery([shape(e["id"]) for e in top], ranked, out.gallery,
@@ -138,9 +169,10 @@ def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, ou
                                if p.label}),
              "generations": per_generation,
              "candidates": sum(g["candidates"] for g in per_generation),
-             "offspring": valid_total, "evolved": len(ranked["shapes"]),
+             "offspring": valid_total, "evolved": len(ranked["shapes"]), "clones": clones,
              "symmetry_breaking": round(broken / valid_total, 3) if valid_total else None}
     write_json(out.stats, stats)
-    log(f"evolved: {len(ranked['shapes'])} shapes; {stats['candidates']} candidates, "
+    log(f"evolved: {len(ranked['shapes'])} shapes ({len(clones)} clones left out); "
+        f"{stats['candidates']} candidates, "
         f"{valid_total} valid offspring, symmetry breaking {stats['symmetry_breaking']}")
     return stats

@@ -193,11 +193,16 @@ def shape(folder: ResultsFolder, sid: str) -> dict:
 
 def audited(folder: ResultsFolder, sid: str) -> dict | None:
     """What ``fame audit`` measured of a shape (``evolved/audit.json``), in words per check;
-    ``None`` where the audit has not measured it (it measures the shapes shown first)."""
-    path = folder.root / "evolved" / "audit.json"
-    if not path.is_file():
+    ``None`` where the audit has not measured it (it measures the shapes shown first) or
+    measured another union than today's ``evolved/ranked.json``."""
+    import hashlib
+
+    path, ranked = folder.root / "evolved" / "audit.json", folder.root / "evolved" / "ranked.json"
+    if not path.is_file() or not ranked.is_file():
         return None
     data = folder.read(path)
+    if data.get("ranked") != hashlib.sha256(ranked.read_bytes()).hexdigest():
+        return None  # it measured another union than today's
     m = next((x for x in data["shapes"] if x["id"] == sid), None)
     if m is None:
         return None
