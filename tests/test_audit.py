@@ -60,9 +60,9 @@ def test_a_clone_is_near_and_another_shape_is_not():
     chair = shape_of("a", [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1])])
     moved = shape_of("b", [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1.01])])
     other = shape_of("c", [([0, 0, 0], [1, 1, 0.1]), ([0.9, 0, 0], [1, 1, 1])])
-    from fame.evolution.clones import chamfer, diagonal
+    from fame.evolution.clones import chamfer, dense_points, diagonal
 
-    pa, pb, pc = (A.surface_points(s) for s in (chair, moved, other))
+    pa, pb, pc = (dense_points(s) for s in (chair, moved, other))
     diag = diagonal(pa)
     assert chamfer(pa, pb, diag) < A.LIMITS["chamfer"] < chamfer(pa, pc, diag)
     m, _ = A.measure(moved, {}.get, {"a": (chair, pa)}, {})

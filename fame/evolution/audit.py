@@ -101,25 +101,11 @@ class Solid:
         return out
 
 
-def _cells(lo, hi, pitch: float) -> np.ndarray:
-    """Centres of the cells of ``pitch`` that tile the box from ``lo`` to ``hi``."""
-    axes = [np.arange(a + pitch / 2, b, pitch) for a, b in zip(lo, hi)]
-    if any(len(a) == 0 for a in axes):
-        return np.zeros((0, 3))
-    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-
-
 def solids(shape) -> dict:
     """Part id -> its :class:`Solid`, at 1/:data:`VOXELS` of the shape's longest box side."""
     pitch = float(np.ptp(shape.vertices, axis=0).max()) / VOXELS
     return {pid: Solid(shape.part_mesh(pid), pitch) for pid in shape.part_ids
             if (shape.face_part == pid).any()}
-
-
-def origin_of(part, shape_id: str) -> tuple:
-    """``(original shape, original part)`` of a part (itself for a part of no other)."""
-    src = part.meta.get("source") or {}
-    return src.get("shape", shape_id), src.get("part", part.id)
 
 
 def _boxes_meet(a, b) -> bool:
@@ -129,7 +115,9 @@ def _boxes_meet(a, b) -> bool:
 def worst_overlap(shape, parts: dict) -> dict:
     """The pair of parts of different original shapes that overlap most: the share of the
     smaller one's volume inside the other."""
-    origins = {p.id: origin_of(p, shape.id)[0] for p in shape.parts}
+    from .compose import source
+
+    origins = {p.id: source(p, shape.id)["shape"] for p in shape.parts}
     worst = {"share": 0.0, "parts": None}
     ids = [pid for pid in shape.part_ids if pid in parts and len(parts[pid].points)]
     for i, a in enumerate(ids):
@@ -154,14 +142,17 @@ def scale_changes(shape, originals) -> list:
 
     ``originals(shape_id)`` gives an original shape, or ``None`` when unknown.
     """
+    from .compose import source
+
     out = []
     for part in shape.parts:
-        source_id, source_part = origin_of(part, shape.id)
-        source = originals(source_id)
-        if source is None or source_part not in source.part_ids:
+        origin = source(part, shape.id)
+        source_id, source_part = origin["shape"], origin["part"]
+        original = originals(source_id)
+        if original is None or source_part not in original.part_ids:
             continue
         mine = _extents(shape.part_mesh(part.id).vertices)
-        theirs = _extents(source.part_mesh(source_part).vertices)
+        theirs = _extents(original.part_mesh(source_part).vertices)
         ratio = mine / theirs
         out.append({"part": part.id, "source": [source_id, source_part],
                     "uniform": round(float(np.prod(ratio) ** (1 / 3)), 4),
@@ -198,20 +189,13 @@ def seat_spaces(shape, parts: dict) -> list:
     return out
 
 
-def surface_points(shape) -> np.ndarray:
-    """Dense points on a shape's surface (:func:`fame.evolution.clones.dense_points`)."""
-    from .clones import dense_points
-
-    return dense_points(shape)
-
-
-# ------------------------------------------------------------------ one shape, the gallery
-def measure(shape, originals, parents: dict, shown: dict) -> dict:
-    """Every check of one shape: ``parents`` and ``shown`` map ids to ``(shape, points)``."""
+def measure(shape, originals, parents: dict, shown: dict) -> tuple:
+    """Every check of one shape, and its dense surface points: ``parents`` and ``shown`` map
+    ids to ``(shape, points)``."""
     from . import clones
 
     parts = solids(shape)
-    points = surface_points(shape)
+    points = clones.dense_points(shape)
     scales = scale_changes(shape, originals)
     seats = seat_spaces(shape, parts)
 
@@ -272,7 +256,9 @@ def audit(results, shown: int = 24, log=print) -> dict:
     def originals(sid):
         return load(sid, 0)
 
-    measured, seen = [], {}
+    from .clones import dense_points
+
+    measured, seen, sampled = [], {}, {}
     for k, e in enumerate(entries, 1):
         shape = load(e["id"], e["generation"])
         if shape is None:
@@ -281,7 +267,9 @@ def audit(results, shown: int = 24, log=print) -> dict:
         for pid in e.get("parents", []):
             parent = load(pid, e["generation"] - 1)
             if parent is not None:
-                parents[pid] = (parent, surface_points(parent))
+                if pid not in sampled:  # parents are shared: each is sampled once
+                    sampled[pid] = dense_points(parent)
+                parents[pid] = (parent, sampled[pid])
         m, points = measure(shape, originals, parents, seen)
         m.update(rank=k, generation=e["generation"], s_p=e.get("s_p"))
         measured.append(m)

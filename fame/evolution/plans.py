@@ -148,12 +148,7 @@ def adopt(gen_dir, generation: int, tag: str, digest: str, log=print) -> list:
             _move(folder, log)
             moved.append(folder.name)
     data = {"format": "fame-plan/1", "generation": generation, "tag": tag, "digest": digest}
-    if marker(gen_dir) != data:  # unchanged, it stays untouched
+    if moved or held != data:  # an unchanged marker stays untouched
         write_json(gen_dir / MARKER, data)
     return moved
 
-
-def current_ids(gen_dir) -> set:
-    """Every offspring id of the plan a generation's ``crossover.json`` holds."""
-    plan = read_json(Path(gen_dir) / "crossover.json")
-    return {c["id"] for c in plan["candidates"]}

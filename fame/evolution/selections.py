@@ -61,8 +61,6 @@ def read_selection(path, generation: int, known=None) -> list:
         an unknown id (one of another plan of the generation: its offspring
         were bred from other parents).
     """
-    from .plans import id_generation
-
     entries = listed(path, "selection")
     if not entries:
         raise FameError("the selection names no shape (one id per line)", path)
@@ -72,15 +70,21 @@ def read_selection(path, generation: int, known=None) -> list:
             raise FameError(f"{sid!r} is named twice (lines {seen[sid]} and {line})", path,
                             f"line {line}")
         seen[sid] = line
-        if generation > 0 and id_generation(sid) != generation:
-            raise FameError(f"{sid!r} is not a shape of generation {generation} "
-                            f"(its ids are gen{generation}_PLAN_oNNNN)", path, f"line {line}")
-        if known is not None and sid not in known:
-            why = (" (an id of an earlier plan of the generation, bred from other parents: "
-                   "pick again from the current one)" if generation > 0 else "")
-            raise FameError(f"generation {generation} has no offspring {sid!r}{why}", path,
-                            f"line {line}")
+        _check_id(sid, generation, known, path, f"line {line}")
     return list(seen)
+
+
+def _check_id(sid: str, generation: int, known, *where) -> None:
+    """Refuse an id a pick of ``generation`` cannot name (``where``: the FameError's place)."""
+    from .plans import id_generation
+
+    if generation > 0 and id_generation(sid) != generation:
+        raise FameError(f"{sid!r} is not a shape of generation {generation} "
+                        f"(its ids are gen{generation}_PLAN_oNNNN)", *where)
+    if known is not None and sid not in known:
+        why = (" (an id of an earlier plan of the generation, bred from other parents: "
+               "pick again from the current one)" if generation > 0 else "")
+        raise FameError(f"generation {generation} has no offspring {sid!r}{why}", *where)
 
 
 def check_selections(folder, generations: int, initial_ids, results="results",
@@ -185,8 +189,6 @@ def check_ids(ids, generation: int, known, where: str) -> list:
     """
     if not isinstance(ids, (list, tuple)) or not ids or not all(isinstance(i, str) for i in ids):
         raise FameError("a pick must name at least one shape id", where)
-    from .plans import id_generation
-
     twice = sorted({i for i in ids if list(ids).count(i) > 1})
     if twice:
         raise FameError(f"{twice[0]!r} is named more than once", where)
@@ -194,11 +196,7 @@ def check_ids(ids, generation: int, known, where: str) -> list:
         raise FameError(f"{len(ids)} ids, but generation {generation} has only {len(known)} "
                         "shapes to pick", where)
     for sid in ids:
-        if generation > 0 and id_generation(sid) != generation:
-            raise FameError(f"{sid!r} is not a shape of generation {generation} "
-                            f"(its ids are gen{generation}_PLAN_oNNNN)", where)
-        if known is not None and sid not in known:
-            raise FameError(f"generation {generation} has no offspring {sid!r}", where)
+        _check_id(sid, generation, known, where)
     return list(ids)
 
 
