@@ -70,7 +70,7 @@ def test_a_clone_is_near_and_another_shape_is_not():
 
 
 def test_the_evolved_union_leaves_out_clones_of_a_parent_and_of_a_better_shape():
-    from fame.evolution.evolved import distinct
+    from fame.evolution.clones import distinct
 
     table = [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1])]
     shapes = {

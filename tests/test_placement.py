@@ -46,11 +46,33 @@ def test_refinement_falls_back_when_a_contact_stays_far():
     assert not placed.refined and np.allclose(placed.scale, 1)
 
 
-def test_labeled_parts_get_their_proportions_back():
-    cube = np.array([[0, 0, 0], [1, 1, 1]], float) * [4, 1, 1]  # x stretched 4x
-    back = pl.restore_proportions(cube, True, np.array([4.0, 1, 1]))
-    assert np.allclose(np.ptp(back, axis=0), [4, 4, 4])
-    assert np.allclose(pl.restore_proportions(cube, False, np.array([4.0, 1, 1])), cube)
+def test_a_fit_in_bounds_is_kept_and_one_out_of_bounds_is_projected():
+    assert pl.in_bounds([1.5, 1.5, 1.5], [np.ones(3)])
+    assert not pl.in_bounds([2.6, 2.6, 2.6], [np.ones(3)])  # a pillar
+    assert not pl.in_bounds([1.0, 1.0, 4.0], [np.ones(3)])  # squashed
+    # a part already halved may not halve again
+    assert not pl.in_bounds([0.6, 0.6, 0.6], [np.full(3, 0.5)])
+    for scale, prior in (([12, 26, 12], np.ones(3)), ([0.04, 1, 0.02], np.ones(3)),
+                         ([3, 3, 3], np.full(3, 0.8))):
+        b = pl.bounded(np.array(scale, float), prior)
+        assert pl.in_bounds(b, [prior])
+        total = prior * b
+        assert np.isclose(np.prod(total) ** (1 / 3), np.clip(np.prod(prior * scale) ** (1 / 3),
+                                                             *pl.SCALE_RANGE))
+
+
+def test_choose_fit_prefers_the_first_in_bounds_then_the_least_change():
+    one = np.ones(3)
+    wild = pl.Placement(np.zeros(3), np.zeros(3), np.array([12.0, 26, 12]))
+    mild = pl.Placement(np.zeros(3), np.zeros(3), np.array([1.2, 1.2, 1.2]))
+    assert pl.choose_fit([("refined", wild), ("initial", mild)], [one]) == ("initial", mild)
+    worse = pl.Placement(np.zeros(3), np.zeros(3), np.array([3.0, 3.0, 3.0]))
+    name, fit = pl.choose_fit([("refined", wild), ("initial", worse)], [one])
+    assert name == "initial (bounded)" and fit is worse
+    cube = np.array([[0, 0, 0], [1, 1, 1]], float)
+    placed, scale = pl.place_part(cube, worse, one)
+    assert np.allclose(np.ptp(placed, axis=0), 2.0) and np.allclose(scale, 2.0)
+    assert np.allclose(placed.mean(axis=0), 1.5)  # the centre goes where the fit puts it
 
 
 def test_exchanged_legs_meet_the_top_and_keep_the_shape_connected():
@@ -62,9 +84,13 @@ def test_exchanged_legs_meet_the_top_and_keep_the_shape_connected():
     assert child.lineage["placement"]["refined"]
     assert len(child.parts) == 5 and child.categories == ["chair", "table"]
     legs = child.vertices[child.faces[np.isin(child.face_part, [7, 8, 9, 10])]].reshape(-1, 3)
-    # the legs stand under the table top's corners, from the floor up to it
-    assert np.isclose(legs[:, 2].max(), 0.72, atol=0.01) and np.isclose(legs[:, 2].min(), 0, atol=0.02)
+    # the legs hang from the table top's corners; they may not grow past the bounds (the
+    # contacts ask for 2.1 times their size), so they stop short of the floor
+    assert np.isclose(legs[:, 2].max(), 0.72, atol=0.01) and 0.03 < legs[:, 2].min() < 0.08
     assert 0.55 < np.abs(legs[:, 0]).max() < 0.65  # centred under the corners, thickened
+    assert child.lineage["placement"]["fit"] == "refined (bounded)"
+    for pid in (7, 8, 9, 10):
+        assert pl.in_bounds(child.part(pid).meta["scale"], [np.ones(3)])
     graph = relation_graph(contacts(child, PARAMS))
     import networkx as nx
     assert nx.is_connected(graph)

@@ -24,21 +24,63 @@ THRESHOLD = 0.012
 DENSE, QUERIES = 20000, 2048
 
 
-def dense_points(shape, seed: int = 0) -> np.ndarray:
+class Dense(np.ndarray):
+    """A dense surface sample, ``(n, 3)``, that keeps its k-d tree once built (``tree``), so
+    that a shape compared with many others builds it once."""
+
+    @property
+    def tree(self):
+        """The sample's :class:`scipy.spatial.cKDTree` (built on first use)."""
+        if getattr(self, "_tree", None) is None:
+            from scipy.spatial import cKDTree
+
+            self._tree = cKDTree(np.asarray(self))
+        return self._tree
+
+
+def dense_points(shape, seed: int = 0) -> Dense:
     """:data:`DENSE` area-uniform points on a shape's surface (seeded)."""
     import trimesh
 
-    return np.asarray(trimesh.sample.sample_surface(shape.mesh(), DENSE, seed=seed)[0])
+    points = np.asarray(trimesh.sample.sample_surface(shape.mesh(), DENSE, seed=seed)[0])
+    return points.view(Dense)
 
 
-def chamfer(a, b, diagonal: float) -> float:
-    """Surface Chamfer distance of two dense samples over ``diagonal``: the mean of the two
-    one-sided mean distances from :data:`QUERIES` points of one to all points of the other."""
+def _tree(points):
+    if isinstance(points, Dense):
+        return points.tree
     from scipy.spatial import cKDTree
 
-    d_ab = cKDTree(b).query(a[:QUERIES])[0].mean()
-    d_ba = cKDTree(a).query(b[:QUERIES])[0].mean()
+    return cKDTree(np.asarray(points))
+
+
+def chamfer(a, b, diagonal: float, queries: int = QUERIES) -> float:
+    """Surface Chamfer distance of two dense samples over ``diagonal``: the mean of the two
+    one-sided mean distances from :data:`QUERIES` points of one to all points of the other."""
+    d_ab = _tree(b).query(np.asarray(a)[:queries])[0].mean()
+    d_ba = _tree(a).query(np.asarray(b)[:queries])[0].mean()
     return float((d_ab + d_ba) / 2 / diagonal)
+
+
+#: Points of the first look of :func:`find_clone`, and how far past the threshold it
+#: must measure to settle that two shapes are no clones without the full measure.
+SCREEN, SCREEN_MARGIN = 256, 2.0
+
+
+def find_clone(points, others: dict):
+    """``(id, distance)`` of the nearest of ``others`` that ``points`` is a clone of, else
+    ``(None, inf)``. A first look on :data:`SCREEN` points settles the pairs that measure
+    more than :data:`SCREEN_MARGIN` times the threshold (their mean distances are far
+    past it); the others get the full :func:`chamfer`."""
+    diag = diagonal(points)
+    best = (None, float("inf"))
+    for sid, pts in others.items():
+        if chamfer(points, pts, diag, SCREEN) > SCREEN_MARGIN * THRESHOLD:
+            continue
+        d = chamfer(points, pts, diag)
+        if d < THRESHOLD and (d, sid or "") < (best[1], best[0] or ""):
+            best = (sid, d)
+    return best
 
 
 def diagonal(points) -> float:
@@ -56,6 +98,31 @@ def nearest(points, others: dict):
         if (d, sid or "") < (best[1], best[0] or ""):
             best = (sid, d)
     return best
+
+
+def distinct(ranked: list, nodes: dict, shape) -> tuple:
+    """The ranked entries that are clones of neither a parent nor a better ranked entry
+    (:mod:`fame.evolution.clones`), and the others: id -> ``{"clone_of", "chamfer"}``.
+
+    ``shape(id)`` loads a shape of ``nodes`` (every entry and parent).
+    """
+    points = {}
+
+    def dense(sid):
+        if sid not in points:
+            points[sid] = dense_points(shape(sid))
+        return points[sid]
+
+    kept, left = [], {}
+    for e in ranked:
+        near = {p: dense(p) for p in nodes[e["id"]]["parents"] if p in nodes}
+        near.update({k["id"]: dense(k["id"]) for k in kept})
+        other, distance = find_clone(dense(e["id"]), near)
+        if other is not None:
+            left[e["id"]] = {"clone_of": other, "chamfer": round(distance, 5)}
+        else:
+            kept.append({k: v for k, v in e.items() if k != "rank"})
+    return kept, left
 
 
 def calibrate(count: int = 10, seed: int = 1, kinds=None, log=print) -> dict:

@@ -106,7 +106,8 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
 
     The incoming group is placed by :mod:`fame.evolution.placement` (box alignment, then
-    contact refinement, proportions of labeled parts restored); it is not rotated.
+    contact refinement, the first fit whose scales stay in bounds) and, where it touches
+    no kept part, moved against the nearest (:func:`snap`); it is not rotated.
 
     Parameters
     ----------
@@ -119,8 +120,8 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     Returns
     -------
     fame.shape.Shape
-        The offspring; ``lineage.placement`` records whether the refinement held
-        and how many contact pairs it matched.
+        The offspring; ``lineage.placement`` records whether the refinement held,
+        how many contact pairs it matched and which fit was kept.
 
     Raises
     ------
@@ -146,19 +147,65 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     vout = _kept(target, outgoing)[0]
     diagonal = float(np.linalg.norm(np.ptp(target.vertices, axis=0)))
     first = placement.initial_alignment(vb, vout)
-    placed = placement.refine(first, placement.group_contacts(contacts_donor, incoming),
-                              placement.group_contacts(contacts_target, outgoing), diagonal,
-                              placement.box_ratio(vb, vout))
-    vb = placed.apply(vb)
-    labeled = {p.id for p in donor.parts if p.label is not None}
-    for pid in np.unique(pb):
-        used = np.unique(fb[pb == pid])
-        vb[used] = placement.restore_proportions(vb[used], pid in labeled, placed.scale)
+    refined = placement.refine(first, placement.group_contacts(contacts_donor, incoming),
+                               placement.group_contacts(contacts_target, outgoing), diagonal,
+                               placement.box_ratio(vb, vout))
+    priors = {pid: placement.prior_scale(donor.part(pid)) for pid in incoming}
+    fits = ([("refined", refined)] if refined.refined else []) + [
+        ("initial", first), ("source size", placement.source_size(first, refined,
+                                                                  list(priors.values())))]
+    fit_name, placed = placement.choose_fit(fits, list(priors.values()))
+    vb, scales = _place(vb, fb, pb, placed, priors,
+                        placement.part_anchors(contacts_donor, incoming))
+    shift = snap(va, fa, vb, fb)
+    vb = vb + shift
     shape = _assemble(target, keep, (va, fa, pa), donor, incoming, (vb, fb, pb), shape_id,
-                      "exchange", outgoing)
+                      "exchange", outgoing, scales)
     shape.lineage["placement"] = {"refined": placed.refined, "matched_contacts": placed.matched,
-                                  "transform": placed.to_json()}
+                                  "fit": fit_name, "transform": placed.to_json(),
+                                  "snap": [round(float(x), 6) for x in shift]}
     return shape
+
+
+#: A placed group farther than this share of the box diagonal from every kept part is
+#: moved to meet the nearest one (:func:`snap`); what is nearer already touches.
+SNAP_GAP = 0.005
+#: The gap a snapped group keeps (share of the diagonal; contacts are found within 1%).
+SNAP_LEFT = 0.002
+
+
+def snap(kept_vertices, kept_faces, vertices, faces) -> np.ndarray:
+    """The shift that brings a placed group against the kept parts, where it touches none.
+
+    The closest pair of surface points of the group and of the kept parts gives the
+    direction; the group moves along it until :data:`SNAP_LEFT` of the diagonal is
+    left. A group already within :data:`SNAP_GAP` is not moved (zero shift).
+    """
+    from scipy.spatial import cKDTree
+
+    kept = _surface(kept_vertices, kept_faces, 2000)
+    moved = _surface(vertices, faces, 2000)
+    diagonal = float(np.linalg.norm(np.ptp(np.concatenate([kept, moved]), axis=0)))
+    distance, index = cKDTree(kept).query(moved)
+    k = int(np.argmin(distance))
+    if distance[k] <= SNAP_GAP * diagonal:
+        return np.zeros(3)
+    step = kept[index[k]] - moved[k]
+    return step * (1 - SNAP_LEFT * diagonal / distance[k])
+
+
+def _place(vertices, faces, face_part, placed, priors, anchors=None) -> tuple:
+    """A group's vertices placed part by part (:func:`fame.evolution.placement.place_part`,
+    about each part's ``anchors`` entry), and each part's new scale against its source."""
+    from . import placement
+
+    out, scales, anchors = vertices.copy(), {}, anchors or {}
+    for pid in np.unique(face_part):
+        used = np.unique(faces[face_part == pid])
+        out[used], applied = placement.place_part(vertices[used], placed, priors[int(pid)],
+                                                  anchors.get(int(pid)))
+        scales[int(pid)] = priors[int(pid)] * applied
+    return out, scales
 
 
 def insert(target, donor, incoming, shape_id: str, contacts_donor=None) -> Shape:
@@ -185,10 +232,19 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None) -> Shape
     if placed is None:
         raise FameError(f"cannot insert parts {sorted(incoming)} of {donor.id}: {target.id} has "
                         f"none of their neighbours' labels {sorted(offsets)}", target.id)
-    shape = _assemble(target, target.part_ids, _kept(target, target.part_ids), donor, incoming,
-                      (placed.apply(vb), fb, pb), shape_id, "insertion", [])
+    priors = {pid: placement.prior_scale(donor.part(pid)) for pid in incoming}
+    fit_name, placed = placement.choose_fit([("context", placed)], list(priors.values()))
+    vb, scales = _place(vb, fb, pb, placed, priors,
+                        placement.part_anchors(contacts_donor, incoming))
+    kept = _kept(target, target.part_ids)
+    shift = snap(kept[0], kept[1], vb, fb)
+    vb = vb + shift
+    shape = _assemble(target, target.part_ids, kept, donor, incoming,
+                      (vb, fb, pb), shape_id, "insertion", [], scales)
     shape.lineage["placement"] = {"refined": False, "matched_contacts": 0,
-                                  "anchors": placed.matched, "transform": placed.to_json()}
+                                  "anchors": placed.matched, "fit": fit_name,
+                                  "transform": placed.to_json(),
+                                  "snap": [round(float(x), 6) for x in shift]}
     return shape
 
 
@@ -216,16 +272,25 @@ def inherited(part, shape_id: str, new_id: int) -> Part:
     return Part(new_id, part.name, part.label, symmetry, {**part.meta, "source": origin})
 
 
-def _assemble(a, parts_a, mesh_a, b, parts_b, mesh_b, shape_id, operation, replaced) -> Shape:
-    """The hybrid shape of two placed meshes, with its parts, categories and lineage."""
+def _assemble(a, parts_a, mesh_a, b, parts_b, mesh_b, shape_id, operation, replaced,
+              scales=None) -> Shape:
+    """The hybrid shape of two placed meshes, with its parts, categories and lineage
+    (``scales``: ``b``'s part id -> its new scale against its source, ``meta["scale"]``)."""
     (va, fa, pa), (vb, fb, pb) = mesh_a, mesh_b
     offset = max(a.part_ids) + 1
     key_b = b.id if b.id != a.id else f"{b.id}_b"  # a shape joined to itself
     parts = [inherited(p, a.id, p.id) for p in a.parts if p.id in set(parts_a)]
     parts += [inherited(p, key_b, p.id + offset) for p in b.parts if p.id in set(parts_b)]
+    for part in parts[len(parts) - len(set(parts_b)):]:
+        if scales and part.id - offset in scales:
+            part.meta["scale"] = [round(float(x), 6) for x in scales[part.id - offset]]
     lineage = {"parents": [a.id, key_b], "operation": operation, "replaced": sorted(replaced),
                "parent_categories": {a.id: list(a.categories), key_b: list(b.categories)},
                "parent_parts": {a.id: sorted(parts_a), key_b: sorted(p + offset for p in parts_b)}}
+    from ..functionality.room import size_of
+
+    size = size_of(a)  # an offspring keeps its target's units
     return Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,
                  np.concatenate([va, vb]), np.concatenate([fa, fb + len(va)]),
-                 np.concatenate([pa, pb + offset]), lineage, {})
+                 np.concatenate([pa, pb + offset]), lineage,
+                 {} if size["from"] == "library" else {"size": size})

@@ -4,7 +4,10 @@ For every ordered pair of population shapes ``S_A != S_B``:
 
 * if ``S_A`` carries every label of ``L_user``, every part group ``g_A`` of
   ``S_A`` that carries no label of ``L_user`` is exchanged for every group
-  ``g_B`` of ``S_B``, and every labeled ``g_B`` is inserted into ``S_A`` (the
+  ``g_B`` of ``S_B`` that can hold together what ``g_A`` held
+  (:func:`fame.evolution.pool.can_rejoin`: a group whose leaving splits ``S_A``
+  into ``k`` pieces is exchanged only for groups that touched at least ``k``
+  parts in their own shape; the others would leave the offspring in pieces), and every labeled ``g_B`` is inserted into ``S_A`` (the
   null group on ``S_A``'s side); with ``deletions``, every such ``g_A`` is
   also exchanged for the null group on ``S_B``'s side, that is deleted (off by
   default: the evolution figures of the README were made without);
@@ -22,10 +25,14 @@ An insertion whose place is taken (the target's parts fill more than
 allowed group holding the part that fills it most.
 
 The *moves* (first steps) of all pairs are listed in a fixed order and
-``budget`` of them are drawn with the seed (all when the budget covers them).
-Each drawn move is composed at once, so the plan records the resolved steps
-(every later step, every fallback) that the offspring jobs replay exactly, and
-each candidate's status: ``composed``, or dropped with its reason.
+drawn with the seed, one after the other. Each drawn move is composed at once,
+so the plan records the resolved steps (every later step, every fallback) that
+the offspring jobs replay exactly, and each candidate's status: ``composed``,
+or dropped with its reason. A candidate that is a clone of one of its parents
+(:mod:`fame.evolution.clones`) or whose relation graph falls into pieces is
+dropped here (``clone``, ``disconnected``: the offspring job's own test), and moves are
+drawn until ``budget`` candidates are composed, or :data:`TRIES` times
+``budget`` moves are tried.
 """
 
 from __future__ import annotations
@@ -36,7 +43,8 @@ import numpy as np
 
 from ..errors import FameError
 from .plans import TAG_DIGITS, offspring_id, plan_digest
-from .pool import allowed_outgoing, evolution_groups, labels_of, signature
+from .pool import (allowed_outgoing, can_rejoin, evolution_groups, labels_of, neighbours,
+                   pieces_left, signature)
 
 #: Share of an inserted group's box that the target's parts may fill before the
 #: place counts as taken.
@@ -104,9 +112,13 @@ def moves(population: dict, required, deletions: bool = False) -> list:
     required = set(required)
     out = []
     ids = sorted(population)
+    reach = {(m.shape.id, g.parts): neighbours(m.contacts, g.parts)
+             for m in population.values() for g in m.groups}
     for a in ids:
         missing = required - labels_of(population[a].shape)
         allowed = allowed_outgoing(population[a].groups, required)
+        pieces = {ga.parts: pieces_left(population[a].shape, population[a].contacts, ga.parts)
+                  for ga in allowed}
         for b in ids:
             if a == b:
                 continue
@@ -116,7 +128,8 @@ def moves(population: dict, required, deletions: bool = False) -> list:
             for gb in incoming:
                 if gb.labels:
                     out.append(_move(a, b, "insertion", None, gb))
-                out += [_move(a, b, "exchange", ga, gb) for ga in allowed]
+                out += [_move(a, b, "exchange", ga, gb) for ga in allowed
+                        if can_rejoin(pieces[ga.parts], reach[b, gb.parts])]
             if deletions and not missing:
                 out += [_move(a, b, "deletion", ga, None) for ga in allowed]
     return out
@@ -128,13 +141,21 @@ def _move(a, b, operation, ga, gb) -> dict:
             "incoming": [] if gb is None else list(gb.parts)}
 
 
-def draw(all_moves: list, budget: int, seed: int, generation: int) -> list:
-    """``budget`` moves drawn with the seed, in their listed order (all if it covers them)."""
-    if budget >= len(all_moves):
-        return list(all_moves)
+def draw(all_moves: list, count: int, seed: int, generation: int) -> list:
+    """``count`` moves drawn with the seed, in the order drawn (all if it covers them)."""
     rng = np.random.default_rng([seed, generation])
-    pick = np.sort(rng.choice(len(all_moves), budget, replace=False))
+    pick = rng.permutation(len(all_moves))[:count]
     return [all_moves[i] for i in pick]
+
+
+def pieces(shape, params) -> int:
+    """How many connected pieces a composed shape's relation graph has (the offspring job's
+    connectivity test, :func:`fame.contacts.relation_graph` of its contacts)."""
+    from ..contacts import find_contacts
+
+    found = find_contacts(shape, params.contact_threshold, params.contact_spread,
+                          params.contact_samples, params.seed)
+    return len(found["graph"]["components"])
 
 
 # ------------------------------------------------------------------ composition
@@ -354,8 +375,32 @@ def _add_label(builder, label, partner, pool, population, rng) -> None:
 
 
 # ------------------------------------------------------------------ the plan
+#: Moves tried per candidate of the budget, at most: a move whose offspring is a clone of
+#: a parent or falls into pieces is recorded as dropped and the next drawn move is tried.
+TRIES = 4
+
+
+def clone_of(shape, population: dict, parent_points: dict):
+    """``clone of PARENT: ...`` where a composed shape's surface lies within
+    :data:`fame.evolution.clones.THRESHOLD` of one of its parents', else ``None``
+    (``parent_points`` caches the parents' dense samples)."""
+    from . import clones
+
+    near = {}
+    for pid in shape.lineage["parents"]:
+        if pid in population:
+            if pid not in parent_points:
+                parent_points[pid] = clones.dense_points(population[pid].shape)
+            near[pid] = parent_points[pid]
+    other, distance = clones.find_clone(clones.dense_points(shape), near)
+    if other is None:
+        return None
+    return (f"clone of {other}: its surface lies {distance:.2%} of its box diagonal from "
+            f"its parent's (Chamfer; under {clones.THRESHOLD:.1%} is a clone)")
+
+
 def plan(population: dict, generation: int, required, budget: int, seed: int,
-         max_units: int, log=None, deletions: bool = False, inputs: str = ""):
+         max_units: int, log=None, deletions: bool = False, inputs: str = "", params=None):
     """The crossover plan of one generation and its composed offspring.
 
     Parameters
@@ -367,7 +412,8 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     required : list of str
         ``L_user`` for this generation.
     budget : int
-        Most candidates drawn (``evolution.crossovers``).
+        Candidates to compose in one piece (``evolution.crossovers``): moves are drawn
+        with the seed and tried in turn, at most :data:`TRIES` times ``budget`` of them.
     seed : int
     max_units : int
         Most units (symmetry groups and lone parts) an offspring may have.
@@ -376,6 +422,8 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     inputs : str
         A digest of the population's artefacts (``selected.json`` holds one per
         shape); it enters the plan's digest, so a remade parent makes another plan.
+    params : fame.preprocess.PreprocessParams, optional
+        The contact detection of the connectivity test (default parameters if not given).
 
     Returns
     -------
@@ -399,10 +447,17 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         message = (f"no shape of the population carries {', '.join(absent)}: no candidate can "
                    f"satisfy the constraints {required}; the generation is empty")
     all_moves = [] if absent or len(population) < 2 else moves(population, required, deletions)
-    drawn = draw(all_moves, budget, seed, generation)
+    drawn = draw(all_moves, TRIES * budget, seed, generation)
     seen = {signature(m.shape): sid for sid, m in population.items()}
-    candidates, shapes = [], {}
+    candidates, shapes, parent_points = [], {}, {}
+    if params is None:
+        from ..preprocess import PreprocessParams
+
+        params = PreprocessParams()
     for k, move in enumerate(drawn):
+        if len(shapes) >= budget:
+            drawn = drawn[:k]
+            break
         cid = offspring_id(generation, PROVISIONAL, k)
         entry = {"id": cid, "target": move["target"], "partner": move["partner"],
                  "move": {"operation": move["operation"], "outgoing": move["outgoing"],
@@ -421,6 +476,12 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
             missing = sorted(set(required) - labels_of(shape))
             if missing:
                 raise Dropped(f"missing labels {missing}")
+            twin = clone_of(shape, population, parent_points)
+            if twin:
+                raise Dropped(twin)
+            count = pieces(shape, params)
+            if count > 1:
+                raise Dropped(f"disconnected: the relation graph has {count} components")
         except Dropped as exc:
             entry.update(status="dropped", reason=str(exc), steps=[])
             candidates.append(entry)

@@ -56,33 +56,6 @@ def breaks_symmetry(child: dict, parents: dict) -> bool:
     return False
 
 
-def distinct(ranked: list, nodes: dict, shape) -> tuple:
-    """The ranked entries that are clones of neither a parent nor a better ranked entry
-    (:mod:`fame.evolution.clones`), and the others: id -> ``{"clone_of", "chamfer"}``.
-
-    ``shape(id)`` loads a shape of ``nodes`` (every entry and parent).
-    """
-    from . import clones
-
-    points = {}
-
-    def dense(sid):
-        if sid not in points:
-            points[sid] = clones.dense_points(shape(sid))
-        return points[sid]
-
-    kept, left = [], {}
-    for e in ranked:
-        near = {p: dense(p) for p in nodes[e["id"]]["parents"] if p in nodes}
-        near.update({k["id"]: dense(k["id"]) for k in kept})
-        other, distance = clones.nearest(dense(e["id"]), near)
-        if other is not None and distance < clones.THRESHOLD:
-            left[e["id"]] = {"clone_of": other, "chamfer": round(distance, 5)}
-        else:
-            kept.append({k: v for k, v in e.items() if k != "rank"})
-    return kept, left
-
-
 def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, out, shown: int,
                   lineage_shown: int, rank_by: str, max_added: int, log=print) -> dict:
     """Write ``ranked.json``, ``gallery.png``, ``lineage.png`` and ``stats.json`` (see module doc).
@@ -95,6 +68,7 @@ def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, ou
     from ..gallery import rank, render_gallery
     from ..render import render_message
     from ..shape import load_shape
+    from .clones import distinct
     from .selections import valid_ids
     from .lineage import ancestry, lineage_picture
     from .offspring import paths

@@ -2,8 +2,10 @@
 
 After the offspring jobs, :func:`aggregate` gathers every candidate of the plan
 with its final status into ``candidates.json`` (``ranked``, ``not_diverse``,
-or ``dropped`` with its reason, counted by kind), keeps the most distinct
-``fraction`` of the valid offspring by farthest point sampling on their light
+or ``dropped`` with its reason, counted by kind), sets aside the valid
+offspring that are clones of a better ranked one (``not_diverse``, with
+``clone_of`` and the reason kind ``clone``), keeps the most distinct
+``fraction`` of the other valid offspring by farthest point sampling on their light
 field descriptors (``diverse.json``) and ranks those by their scores
 (``ranked.json``). :func:`select` picks the next generation's parents: the
 ids of the user's ``selections/genN.txt`` if it exists, else the ``keep``
@@ -26,7 +28,8 @@ REASON_KINDS = (
     ("cannot add missing label", "label_not_added"),
     ("insertion impossible", "insertion_impossible"),
     ("insertion place taken", "place_taken"), ("disconnected", "disconnected"),
-    ("unstable", "unstable"),
+    ("unstable", "unstable"), ("interpenetration", "interpenetration"), ("clone", "clone"),
+    ("room blocked", "room_blocked"),
 )
 
 
@@ -54,6 +57,20 @@ def offspring_descriptor(plan: dict, gen_dir, sid: str):
                         f"{shard}.json and run again") from None
 
 
+def generation_clones(valid, records: dict, gen_dir, rank_by: str) -> dict:
+    """The valid offspring of a generation that are clones of a better ranked one
+    (:func:`fame.evolution.clones.distinct`): id -> ``{"clone_of", "chamfer"}``."""
+    from ..gallery import rank
+    from ..shape import load_shape
+    from .clones import distinct
+    from .offspring import paths
+
+    entries = [{"id": i, "s_p": records[i]["s_p"], "s_m": records[i]["s_m"]} for i in valid]
+    nodes = {i: {"parents": []} for i in valid}
+    return distinct(rank(entries, rank_by), nodes,
+                    lambda sid: load_shape(paths(gen_dir, sid)["shape"]))[1]
+
+
 def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
               rank_by: str = "s_p") -> tuple:
     """``candidates.json``, ``diverse.json`` and ``ranked.json`` of one generation.
@@ -70,12 +87,13 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
     from .. import lfd
     from ..diversity import diverse_artefact
     from ..gallery import rank
-    from .offspring import paths
 
     gen_dir = Path(gen_dir)
     records = {r["id"]: r for s in shards for r in s["records"]}
     valid = [c["id"] for c in plan["candidates"] if records.get(c["id"], {}).get("status")
              == "offspring"]
+    twins = generation_clones(valid, records, gen_dir, rank_by)
+    valid = [i for i in valid if i not in twins]
     if valid:
         distance = lfd.pairwise([offspring_descriptor(plan, gen_dir, i) for i in valid])
     else:
@@ -93,7 +111,16 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
             entry.update(validity=r["validity"], labels=r["labels"], units=r["units"],
                          parents=r["parents"], operation=r["operation"],
                          signature=r["signature"])
-            if r["status"] == "offspring":
+            if c["id"] in twins:
+                twin = twins[c["id"]]
+                entry.update(status="not_diverse", s_p=r["s_p"], s_m=r["s_m"],
+                             reason=f"clone of {twin['clone_of']}, which ranks higher: their "
+                                    f"surfaces lie {twin['chamfer']:.2%} of the box diagonal "
+                                    "apart (Chamfer)", clone_of=twin["clone_of"])
+                kind = "clone"
+                counts[kind] = counts.get(kind, 0) + 1
+                entry["reason_kind"] = kind
+            elif r["status"] == "offspring":
                 entry.update(status="ranked" if c["id"] in kept else "not_diverse",
                              s_p=r["s_p"], s_m=r["s_m"])
             else:

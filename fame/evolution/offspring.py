@@ -4,7 +4,11 @@ A job takes a shard of a generation's composed candidates and, for each,
 rebuilds the offspring from its recorded steps
 (:func:`fame.evolution.crossover.replay`), recomputes its points, contacts,
 relation graph and part groups (its labels are carried from its parts'
-parents, never re-guessed), checks that it is connected and stable, and for
+parents, never re-guessed), checks that it is connected, stable and that no
+part of one original shape sinks into a part of another by more than
+:data:`INTERPENETRATION` of its volume (:mod:`fame.evolution.overlap`) and
+that the room above its seats and beds is free (:mod:`fame.functionality.room`),
+and for
 the valid ones runs partial matching and the light field descriptor. Every
 artefact is written atomically, one offspring at a time, and each offspring's
 *record* (``records/ID.json``) is written last with a key of everything it
@@ -12,7 +16,7 @@ depends on; a job that finds a record with its key reuses that offspring, so
 a killed run recomputes only the unfinished offspring.
 
 Layout under ``results/genN/``: ``offspring/ID.json|.ply`` (valid offspring),
-``rejected/ID.json|.ply`` (disconnected or unstable ones), beside each shape
+``rejected/ID.json|.ply`` (the dropped ones), beside each shape
 ``ID.points.ply``, ``ID.contacts.json``, ``ID.labels.json``,
 ``ID.groups.json``; ``scores/ID.json``, ``lfd/ID.npy`` and ``records/ID.json``.
 """
@@ -30,7 +34,10 @@ from ..errors import FameError
 from ..schemas import read_json
 
 #: Record format; a record of another format is never reused (what it holds has changed).
-FORMAT = "fame-offspring-record/2"
+FORMAT = "fame-offspring-record/3"
+#: Largest share of a part's volume that may lie inside a part of another original shape
+#: (:func:`fame.evolution.overlap.worst_overlap`); beyond, the candidate is dropped.
+INTERPENETRATION = 0.25
 
 
 @dataclass(frozen=True)
@@ -105,12 +112,14 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     from ..contacts import relation_graph
     from ..functionality.matching import match_shape, scores_artefact, shape_units
     from ..functionality.properties import ShapeProperties
+    from ..functionality.room import rooms
     from ..lfd import descriptor, save_descriptor
     from ..preprocess import contacts, groups, sample
     from ..sampling import save_points
     from ..shape import save_shape
     from ..validity import Validity
     from .crossover import replay
+    from .overlap import worst_overlap
     from .pool import labels_of, signature
 
     shape = replay(entry, population, generation)
@@ -119,12 +128,23 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     found = contacts(shape, params)
     graph = relation_graph(found)
     validity = Validity(shape, graph).report()
+    worst = worst_overlap(shape)
     reason = None
     if not validity["connected"]:
         reason = (f"disconnected: the relation graph has {len(found['graph']['components'])} "
                   "components")
     elif not validity["stable"]:
         reason = "unstable: the centre of mass is outside the ground contact hull"
+    elif worst["share"] > INTERPENETRATION:
+        small, big = worst["parts"]
+        reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
+                  f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
+    room = rooms(shape)
+    blocked = [r for r in room if r["blocked"]]
+    if reason is None and blocked:
+        r = blocked[0]
+        reason = (f"room blocked: {r['fill']:.0%} of the room above part {r['part']} "
+                  f"({r['label']}) is covered by part(s) {r['blocked_by']}")
     where = paths(gen_dir, shape.id, reason is None)
     save_shape(shape, where["shape"])
     save_points(cloud, where["points"])
@@ -134,14 +154,14 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     lap("preprocess")
     record = {"format": FORMAT, "id": shape.id, "generation": generation, "key": key,
               "status": "offspring" if reason is None else "dropped", "reason": reason,
-              "validity": validity, "labels": sorted(labels_of(shape)),
+              "validity": validity, "overlap": worst, "labels": sorted(labels_of(shape)),
               "parents": shape.lineage["parents"], "operation": shape.lineage["operation"],
               "signature": signature(shape), "units": len(shape_units(shape)),
               "parts": len(shape.parts)}
     if reason is None:
         props = ShapeProperties.from_cloud(cloud)
         result, ps = match_shape(shape, props, graph, models, search.method, search.width,
-                                 search.start_parts)
+                                 search.start_parts, rooms=room)
         write_json(where["scores"], scores_artefact(ps, result))
         lap("match")
         save_descriptor(descriptor(shape), where["lfd"])

@@ -22,9 +22,17 @@ Part group insertion (:func:`insertion_placement`) puts a group where its mean
 offset to its labeled neighbours in the source matches the offset to the
 target's parts with the same labels.
 
-A labeled part whose refined box becomes more than :data:`MAX_ASPECT_CHANGE`
-times longer (or shorter) along y or z relative to x gets that axis's scale
-restored to x's, about its own centre, so functional parts stay recognisable.
+Every placed part keeps, in ``meta["scale"]``, its per-axis scale against the
+part it first came from (crossover never rotates). A fit is *in bounds* when,
+for every part of the group, that scale times the fit's has a uniform part
+(the geometric mean) within :data:`SCALE_RANGE` and per-axis factors at most
+:data:`MAX_ASPECT` apart (:func:`in_bounds`). :func:`choose_fit` tries the fits
+in order (the refined alignment, the initial alignment, the source size moved
+to the same place) and keeps the first within :data:`TOLERANCE` of the bounds,
+else the nearest; a part whose scale under the kept fit is out of bounds is
+projected into them (:func:`bounded`) about where it touches the rest of its
+source (:func:`place_part`), so that no part becomes a pillar, a crumb or a
+sliver and it still meets what it touched.
 """
 
 from __future__ import annotations
@@ -35,8 +43,13 @@ import numpy as np
 
 #: Farthest a matched contact may stay (share of the target's box diagonal).
 PROXIMITY = 0.05
-#: Largest change of a labeled part's y/x or z/x proportion before it is restored.
-MAX_ASPECT_CHANGE = 3.0
+#: Range of a part's uniform scale against its source part. A part may halve or
+#: double (a bar stool's legs on a dining chair are 0.6 of their size, a desk's
+#: top on a table 1.5), not more: beyond, it is another part (a pillar or a crumb).
+SCALE_RANGE = (0.5, 2.0)
+#: Largest ratio of a part's per-axis scales against its source part: the seed's
+#: threshold for restoring a labeled part's proportions (3.2, figure 3.6), for all parts.
+MAX_ASPECT = 3.0
 #: Least spread of contacts along an axis (share of the box diagonal) for that
 #: axis to be scaled on its own.
 MIN_SPREAD = 0.02
@@ -171,32 +184,104 @@ def refine(initial: Placement, contacts_in, contacts_out, diagonal: float,
     return placed
 
 
-def restore_proportions(vertices, labeled, scale):
-    """Undo a labeled part's y or z scaling that changed its proportion too much.
+def prior_scale(part) -> np.ndarray:
+    """A part's per-axis scale against the part it first came from (``meta["scale"]``, else 1)."""
+    return np.asarray(part.meta.get("scale", (1.0, 1.0, 1.0)), float)
+
+
+def in_bounds(scale, priors) -> bool:
+    """Whether a fit's per-axis ``scale`` keeps every part with its ``priors`` in bounds."""
+    lo, hi = SCALE_RANGE
+    for prior in priors:
+        total = np.asarray(prior, float) * np.asarray(scale, float)
+        if (total <= 0).any():
+            return False
+        uniform = float(np.prod(total)) ** (1 / 3)
+        if not lo <= uniform <= hi or total.max() / total.min() > MAX_ASPECT:
+            return False
+    return True
+
+
+def bounded(scale, prior) -> np.ndarray:
+    """The per-axis scale nearest ``scale`` (in log space) that keeps a part of ``prior``
+    in bounds: its uniform part clipped to :data:`SCALE_RANGE`, each axis's log
+    deviation from it clipped to ``log(MAX_ASPECT) / 2`` and centred again."""
+    prior = np.asarray(prior, float)
+    total = np.log(prior * np.maximum(np.asarray(scale, float), 1e-9))
+    inside = 1e-5  # strictly inside the bounds, so that rounding keeps it there
+    mean = float(np.clip(total.mean(), np.log(SCALE_RANGE[0]) + inside,
+                         np.log(SCALE_RANGE[1]) - inside))
+    half = np.log(MAX_ASPECT) / 2 - inside
+    spread = np.clip(total - total.mean(), -half, half)
+    spread -= spread.mean()  # the range stays at most log(MAX_ASPECT)
+    return np.exp(mean + spread) / prior
+
+
+def source_size(initial: Placement, refined: Placement, priors) -> Placement:
+    """The group at its source size (its parts' mean prior scale undone), moved to where
+    the refinement (else the initial alignment) puts its centre."""
+    like = refined if refined.refined else initial
+    scale = 1.0 / np.exp(np.mean(np.log(np.asarray(priors, float)), axis=0))
+    return Placement(like.origin, like.centre, scale, like.refined, like.matched)
+
+
+#: Most change (log of the factor) a fit may need to come in bounds and still be kept
+#: before the next fit is tried: a fit that matches the contacts but is a quarter out of
+#: bounds is better bounded than replaced.
+TOLERANCE = float(np.log(1.25))
+
+
+def excess(fit: Placement, priors) -> float:
+    """How far a fit is out of bounds: the largest log change :func:`bounded` makes."""
+    return max(float(np.abs(np.log(bounded(fit.scale, p)) - np.log(np.maximum(fit.scale, 1e-9)))
+                     .max()) for p in priors)
+
+
+def choose_fit(fits, priors):
+    """The first fit within :data:`TOLERANCE` of the bounds, else the one nearest them.
 
     Parameters
     ----------
-    vertices : (n, 3) float
-        The part's placed vertices.
-    labeled : bool
-        Whether the part carries a functionality label (only those are restored).
-    scale : (3,) float
-        The placement's per-axis scale.
+    fits : list of (str, Placement)
+        Named fits, in the order they are preferred.
+    priors : list of (3,) float
+        Every part's :func:`prior_scale`.
 
     Returns
     -------
-    (n, 3) float
-        The vertices, rescaled along the offending axes about the part's box centre.
+    name : str
+        The fit's name, with ``" (bounded)"`` where its parts' scales are projected
+        into the bounds (:func:`place_part` does it).
+    placement : Placement
     """
-    if not labeled:
-        return vertices
-    out = np.asarray(vertices, float).copy()
-    centre = out.min(axis=0) / 2 + out.max(axis=0) / 2
-    for axis in (1, 2):
-        ratio = scale[axis] / max(scale[0], 1e-12)
-        if ratio > MAX_ASPECT_CHANGE or ratio < 1 / MAX_ASPECT_CHANGE:
-            out[:, axis] = centre[axis] + (out[:, axis] - centre[axis]) * scale[0] / scale[axis]
-    return out
+    measured = [(name, fit, excess(fit, priors)) for name, fit in fits]
+    chosen = next((m for m in measured if m[2] <= TOLERANCE), None) or \
+        min(measured, key=lambda m: m[2])
+    name, fit, out = chosen
+    return (f"{name} (bounded)" if out > 1e-9 else name), fit
+
+
+def place_part(vertices, placement: Placement, prior, anchor=None) -> tuple:
+    """A part's vertices under a group's fit, its scale bounded for the part's ``prior``.
+
+    The part's ``anchor`` (where it touches the rest of its source shape, else
+    its box centre) goes where the fit puts it, and the part is scaled about it
+    by :func:`bounded` (the fit's own scale where it is in bounds), so that a
+    bounded leg still meets the seat it hangs from.
+
+    Returns
+    -------
+    vertices : (n, 3) float
+    scale : (3,) float
+        The scale applied to the part.
+    """
+    vertices = np.asarray(vertices, float)
+    scale = placement.scale if in_bounds(placement.scale, [prior]) else \
+        bounded(placement.scale, prior)
+    if anchor is None:
+        anchor = vertices.min(axis=0) / 2 + vertices.max(axis=0) / 2
+    anchor = np.asarray(anchor, float)
+    return placement.apply(anchor) + scale * (vertices - anchor), scale
 
 
 def group_contacts(contacts: dict, group) -> np.ndarray:
@@ -213,6 +298,17 @@ def group_contacts(contacts: dict, group) -> np.ndarray:
               if (pair["parts"][0] in group) != (pair["parts"][1] in group)
               for pt in pair["points"]]
     return np.asarray(points, float).reshape(-1, 3)
+
+
+def part_anchors(contacts: dict, group) -> dict:
+    """Per part of ``group``, the mean of its contact points with parts outside the group."""
+    group = set(group)
+    points = {}
+    for pair in contacts["pairs"]:
+        a, b = pair["parts"]
+        if (a in group) != (b in group):
+            points.setdefault(a if a in group else b, []).extend(pair["points"])
+    return {pid: np.asarray(pts, float).reshape(-1, 3).mean(axis=0) for pid, pts in points.items()}
 
 
 def context_offsets(shape, group, contacts: dict) -> dict:

@@ -144,3 +144,29 @@ def allowed_outgoing(groups, required) -> list:
     """Groups that may leave a shape: unlabeled, or carrying no required label."""
     required = set(required)
     return [g for g in groups if not set(g.labels) & required]
+
+
+def pieces_left(shape, contacts: dict, group) -> int:
+    """How many connected pieces a shape's other parts fall into when ``group`` leaves it
+    (its relation graph, ``contacts["graph"]["edges"]``, without the group's parts)."""
+    import networkx as nx
+
+    graph = nx.Graph()
+    graph.add_nodes_from(pid for pid in shape.part_ids if pid not in set(group))
+    graph.add_edges_from((a, b) for a, b in contacts["graph"]["edges"]
+                         if a in graph and b in graph)
+    return nx.number_connected_components(graph) if len(graph) else 0
+
+
+def neighbours(contacts: dict, group) -> int:
+    """How many parts outside ``group`` touch it in its shape's relation graph."""
+    group = set(group)
+    return len({b if a in group else a for a, b in contacts["graph"]["edges"]
+                if (a in group) != (b in group)})
+
+
+def can_rejoin(pieces: int, reach: int) -> bool:
+    """Whether a group that touched ``reach`` parts in its shape can hold ``pieces`` pieces
+    together: it must have touched at least as many parts as there are pieces (a shelf's
+    side panels held five boards; a chair's legs, touching one seat, cannot)."""
+    return pieces <= 1 or reach >= pieces

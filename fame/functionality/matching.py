@@ -140,9 +140,11 @@ class PartialShapes:
         Relation graph over part ids.
     models : dict
         Category -> :class:`fame.functionality.model.CategoryModel`.
+    rooms : list, optional
+        The shape's :func:`fame.functionality.room.rooms`, where already measured.
     """
 
-    def __init__(self, shape, props, graph, models):
+    def __init__(self, shape, props, graph, models, rooms=None):
         if not models:
             raise FameError("no category models given", shape.id)
         self.shape, self.props, self.models = shape, props, models
@@ -152,6 +154,10 @@ class PartialShapes:
         self.full = self.validity.full
         self._raw, self._valid, self._features, self._space, self._banks = {}, {}, {}, {}, {}
         self._fields, self._whole_fields = (None, None, {}), {}
+        self._rooms, self.rooms, self._loads = None, [], {}
+        if rooms is not None:
+            self.rooms = list(rooms)
+            self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]])
         self.category_evaluations = 0
         self.whole = self._whole()
 
@@ -258,8 +264,28 @@ class PartialShapes:
         if key not in self._space:
             W, points = self._field(mask, category)
             model = self.models[category]
-            self._space[key] = all(model.space_free(W, points, self.props.points))
+            self._space[key] = all(model.space_free(W, points, self.props.points)) and \
+                not (mask & self.rooms_blocked(category))
         return self._space[key]
+
+    def rooms_blocked(self, category=None) -> int:
+        """Bitmask of the parts whose room is covered by other parts of the whole shape
+        (:func:`fame.functionality.room.rooms`, memoised): seats and beds, and for a
+        category of :data:`fame.functionality.room.LOADS` its load's parts."""
+        from .room import LOADS, rooms
+
+        if self._rooms is None:
+            self.rooms = rooms(self.shape)
+            self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]])
+        out = self._rooms
+        for label, categories in LOADS.items():
+            if category in categories:
+                if label not in self._loads:
+                    found = rooms(self.shape, labels=(label,))
+                    self._loads[label] = (found, self.validity.mask(
+                        [r["part"] for r in found if r["blocked"]]))
+                out |= self._loads[label][1]
+        return out
 
     def _field(self, mask: int, category: str) -> tuple:
         """The weight field of a category's proto-patches on a partial shape, and its points."""
@@ -272,11 +298,17 @@ class PartialShapes:
 
     def blocking_parts(self, mask: int, category: str) -> list:
         """The parts of the whole shape that block a category's functional spaces as partial
-        shape ``mask`` places them, most points inside first (empty when they are free)."""
+        shape ``mask`` places them, most points inside first, then those that cover the room
+        of one of its seats or beds (empty when all are free)."""
         W, points = self._field(mask, category)
         inside = self.models[category].blocking(W, points, self.props.points)
         parts, counts = np.unique(self.props.part[inside], return_counts=True)
-        return [int(p) for _, p in sorted(zip(-counts, parts))]
+        out = [int(p) for _, p in sorted(zip(-counts, parts))]
+        mine = set(self.parts(mask & self.rooms_blocked(category)))
+        for r in self.rooms + [r for found, _ in self._loads.values() for r in found]:
+            if r["part"] in mine:
+                out += [p for p in r["blocked_by"] if p not in out]
+        return out
 
     def _whole(self) -> dict:
         """Whole-shape raw and normalised scores per category."""
@@ -457,7 +489,7 @@ def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
 
 
 def match_shape(shape, props, graph, models, method: str = "reverse-beam", width: int = 2,
-                start_parts: int = 3, categories=None):
+                start_parts: int = 3, categories=None, rooms=None):
     """Score a shape by partial matching from scratch (whole-shape scoring included).
 
     Returns
@@ -468,7 +500,7 @@ def match_shape(shape, props, graph, models, method: str = "reverse-beam", width
         The partial shapes and their visited table.
     """
     started = time.perf_counter()
-    ps = PartialShapes(shape, props, graph, models)
+    ps = PartialShapes(shape, props, graph, models, rooms)
     result = match(ps, method, width, start_parts, categories)
     result.seconds = time.perf_counter() - started
     result.category_evaluations = ps.category_evaluations
@@ -478,9 +510,15 @@ def match_shape(shape, props, graph, models, method: str = "reverse-beam", width
 def scores_artefact(ps: PartialShapes, result: Match) -> dict:
     """The per-shape score artefact (``schemas/scores.schema.json``).
 
+    It says how much of the room above each seat and bed other parts cover
+    (``rooms``, at the shape's ``size``).
+
     It holds no timing, so that the same inputs give the same bytes; the search's
     seconds are in ``result.seconds`` for logs and benchmarks.
     """
+    from .room import size_of
+
+    ps.rooms_blocked()  # measures the rooms where no search needed them
     categories = {}
     for c in ps.models:
         best = result.best[c]
@@ -496,6 +534,8 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
             "params": result.params, "theta": THETA, "parts": len(ps.shape.parts),
             "units": [list(u) for u in ps.units], "validity": ps.validity.report(),
             "relevant": result.relevant, "searched": result.searched, "categories": categories,
+            "rooms": ps.rooms,
+            "size": size_of(ps.shape),
             "s_p": round(result.s_p, 5), "s_m": result.s_m,
             "evaluations": result.evaluations,
             "category_evaluations": result.category_evaluations}

@@ -122,6 +122,13 @@ def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None
     if manifest.get("name") is not None:
         source["name"] = manifest["name"]
     shape.meta = {"source": source, "normalisation": normalisation}
+    units = manifest.get("units")
+    if units is not None:
+        if isinstance(units, bool) or not isinstance(units, (int, float)) or not units > 0:
+            raise FameError(f"manifest field 'units' is {units!r}; expected the metres of one "
+                            "stored unit, a number > 0 (0.01 for centimetres)", src)
+        shape.meta["size"] = {"metres_per_unit": round(float(units) / normalisation["scale"], 9),
+                              "from": "manifest units"}
     json_path = Path(out_dir) / f"{sid}.json"
     save_shape(shape, json_path)
     return json_path

@@ -1,0 +1,179 @@
+"""Room for the person a shape serves: the space above its seats and beds, at human size.
+
+A person sits on a ``sitting`` part and lies on a ``lying`` one, and needs room
+above it whatever else the shape holds (seed 4.2.3, figure 4.5: a seat under
+a board, in a shelf's compartment, a mattress under a shelf serve no one).
+The *room* of such a part is the box over the middle of its footprint
+(:data:`INSET` of each side left out, where arms and rails stand), from its top
+up to the largest of half its larger side, :data:`HEIGHT_SHARE` of the shape's
+height and :data:`REACH` metres (a seated person's head above the seat). A
+column of the room is *covered* when another part of the shape crosses it,
+however thin (backs and canopies, made to be over a seat, do not count:
+:data:`OPEN_LABELS`, :data:`OPEN_NAMES`); the room is blocked when more than
+:data:`FILL` of its columns are covered (:func:`rooms`). A cart and a basket also need the room above
+their ``storage`` parts (:data:`LOADS`): a cart inside a shelf or under a
+board holds nothing. On the library (``fame.library``, seed 1, ten shapes of
+each kind) no room is blocked.
+
+Sizes are in metres where a shape's units are known (:func:`metres_per_unit`):
+library shapes are made in metres; an import records the metres of its
+stored unit where its manifest gives ``units``, else the room takes the size
+of its first category from ``data/category_sizes.yaml`` (and says so).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+#: Labels of the surfaces a person sits or lies on: every category needs their room.
+SURFACES = ("sitting", "lying")
+#: Labels whose room only some categories need: a cart's or a basket's load goes in
+#: from above (a shelf's boards, covered by the next, need none).
+LOADS = {"storage": ("cart", "basket")}
+#: Share of each side of a surface's footprint left out of its room.
+INSET = 0.2
+#: The room reaches at least this share of the shape's height above the surface ...
+HEIGHT_SHARE = 0.3
+#: ... and at least this many metres.
+REACH = 0.6
+#: Largest share of a room's columns that other parts may cover.
+FILL = 0.25
+#: Parts that belong over a seat and never block its room: backs recline over it
+#: (label ``leaning``), handles arch over baskets (``grasping``), a stroller's canopy
+#: shades its seat (part name ``canopy``).
+OPEN_LABELS, OPEN_NAMES = ("leaning", "grasping"), ("canopy",)
+#: A load's part whose footprint's shorter side is under this share of its longer one
+#: is a wall or a rim, not a floor a load lies on.
+WALL = 0.25
+#: Voxels along the longest side of a shape's box (the room's columns).
+VOXELS = 64
+#: The typical sizes of the categories (metres of box diagonal).
+SIZES = Path(__file__).resolve().parents[2] / "data" / "category_sizes.yaml"
+
+
+@lru_cache(maxsize=1)
+def category_sizes() -> dict:
+    """Category -> its typical box diagonal in metres (``data/category_sizes.yaml``)."""
+    import yaml
+
+    return {str(k): float(v) for k, v in yaml.safe_load(SIZES.read_text()).items()}
+
+
+def size_of(shape) -> dict:
+    """How many metres one unit of a shape is, and where that comes from.
+
+    Returns
+    -------
+    dict
+        ``metres_per_unit`` and ``from``: ``recorded`` (``meta["size"]``, which
+        imports with manifest units and offspring carry), ``library`` (no
+        normalisation: made in metres), or ``category estimate`` (the typical
+        size of the shape's first category over its box diagonal; the median
+        of all categories where it has none).
+    """
+    recorded = shape.meta.get("size")
+    if recorded and recorded.get("metres_per_unit"):
+        return {"metres_per_unit": float(recorded["metres_per_unit"]),
+                "from": recorded.get("from", "recorded")}
+    if "normalisation" not in shape.meta:
+        return {"metres_per_unit": 1.0, "from": "library"}
+    sizes = category_sizes()
+    typical = next((sizes[c] for c in shape.categories if c in sizes),
+                   float(np.median(list(sizes.values()))))
+    diagonal = float(np.linalg.norm(np.ptp(shape.vertices, axis=0))) or 1.0
+    return {"metres_per_unit": typical / diagonal, "from": "category estimate"}
+
+
+def metres_per_unit(shape) -> float:
+    """Metres of one unit of ``shape`` (:func:`size_of`)."""
+    return size_of(shape)["metres_per_unit"]
+
+
+def room_columns(part_box, shape_height: float, pitch: float, metres: float):
+    """The cells of a surface's room: ``(nx * ny * nz, 3)`` points and the grid's shape, or
+    ``None`` where its footprint is too small for a column."""
+    lo, hi = part_box
+    side = hi[:2] - lo[:2]
+    top = hi[2] + max(0.5 * float(side.max()), HEIGHT_SHARE * shape_height, REACH / metres)
+    axes = [np.arange(a + pitch / 2, b, pitch) for a, b in
+            zip(lo[:2] + INSET * side, hi[:2] - INSET * side)]
+    axes.append(np.arange(hi[2] + pitch / 8, top, pitch / 4))  # thin boards are met
+    if any(len(a) == 0 for a in axes):
+        return None
+    cells = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    return cells, tuple(len(a) for a in axes)
+
+
+def _floor_like(bounds) -> bool:
+    """Whether a part's footprint is a floor (its shorter side at least
+    :data:`WALL` of its longer), not a wall or a rim."""
+    side = np.sort(bounds[1][:2] - bounds[0][:2])
+    return bool(side[0] >= WALL * side[1])
+
+
+def rooms(shape, solids=None, labels=SURFACES) -> list:
+    """Per part with one of ``labels`` (seats and beds by default): how much of its room
+    other parts cover, and which.
+
+    Parameters
+    ----------
+    shape : fame.shape.Shape
+        With its parts' labels.
+    solids : dict, optional
+        Part id -> :class:`fame.solids.Solid` (made here where not given).
+    labels : tuple of str
+        The labels whose parts' rooms are measured (:data:`SURFACES`, or a key of
+        :data:`LOADS`).
+
+    Returns
+    -------
+    list of dict
+        ``part``, ``label``, ``fill`` (the share of the room's columns covered),
+        ``blocked`` (``fill > FILL``) and ``blocked_by`` (the parts that cover
+        columns, most first).
+    """
+    from ..solids import Solid
+
+    surfaces = [p for p in shape.parts if p.label in labels
+                and (shape.face_part == p.id).any()]
+    if set(labels) & set(LOADS):  # a load lies on a floor, not on the walls around it
+        surfaces = [p for p in surfaces if _floor_like(shape.part_mesh(p.id).bounds)]
+    if not surfaces:
+        return []
+    pitch = float(np.ptp(shape.vertices, axis=0).max()) / VOXELS
+    height = float(np.ptp(shape.vertices[:, 2]))
+    metres = metres_per_unit(shape)
+    if solids is None:
+        solids = {}
+    out = []
+    for part in surfaces:
+        if part.id not in solids:
+            solids[part.id] = Solid(shape.part_mesh(part.id), pitch)
+        grid = room_columns((solids[part.id].lo, solids[part.id].hi), height, pitch, metres)
+        if grid is None:
+            continue
+        cells, dims = grid
+        lo, hi = cells.min(axis=0), cells.max(axis=0)
+        covered, by = np.zeros(dims[:2], bool), {}
+        for other in shape.parts:
+            pid = other.id
+            if pid == part.id or not (shape.face_part == pid).any() \
+                    or other.label in OPEN_LABELS or other.name in OPEN_NAMES:
+                continue
+            v = shape.vertices[np.unique(shape.faces[shape.face_part == pid])]
+            if np.any(v.max(axis=0) < lo) or np.any(v.min(axis=0) > hi):
+                continue  # its box misses the room
+            if pid not in solids:
+                solids[pid] = Solid(shape.part_mesh(pid), pitch)
+            mine = solids[pid].contains(cells).reshape(dims).any(axis=2)
+            if mine.any():
+                by[pid] = int(mine.sum())
+                covered |= mine
+        fill = float(covered.mean())
+        out.append({"part": part.id, "label": part.label, "fill": round(fill, 4),
+                    "blocked": fill > FILL,
+                    "blocked_by": [p for p, _ in sorted(by.items(), key=lambda kv: -kv[1])]})
+    return out
