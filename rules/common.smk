@@ -97,7 +97,7 @@ def gallery_targets():
 # ------------------------------------------------------------------ evolution
 from fame.evolution.population import resolve_parents, source_files
 from fame.evolution.selections import check_selections, constraints_path, read_constraints
-from fame.evolution.settings import constraints_schedule
+from fame.evolution.settings import constraints_schedule, evolution_checks
 
 EVOLUTION = config["evolution"]
 GENERATION_NUMBERS = list(range(1, EVOLUTION["generations"] + 1))
@@ -112,6 +112,7 @@ EVOLUTION_MODELS = expand("{folder}/{category}.npz", folder=EVOLUTION["models"].
 GEN0 = resolve_parents(EVOLUTION["parents"], set(SHAPE_IDS), EVOLUTION["library_seed"],
                        "config [evolution]")
 CONSTRAINTS = constraints_schedule(EVOLUTION["constraints"], EVOLUTION["generations"])
+evolution_checks(EVOLUTION["checks"])  # a bad bound or share stops the run here
 check_selections(EVOLUTION["selections"], EVOLUTION["generations"], sorted(GEN0), EVO)
 if EVOLUTION["library_seed"] == config["library"]["seed"] and any(
         s["kind"] == "library" for s in GEN0.values()):

@@ -68,6 +68,7 @@ checkpoint crossover:
         max_units=EVOLUTION["max_units"],
         shard_size=EVOLUTION["shard_size"],
         deletions=EVOLUTION["deletions"],
+        checks=EVOLUTION["checks"],
     resources:
         mem_mb=1500,
         runtime=20,

@@ -222,8 +222,42 @@ properties:
         minimum: 1
         default: 64
         description: >-
-          Candidates drawn per generation, with the seed, from every allowed move of every
-          ordered pair of parents (all of them when they are fewer).
+          Candidates composed per generation: moves of every ordered pair of parents are drawn
+          with the seed and tried in turn until this many are composed in one piece and are no
+          clone of a parent, or four times this many were tried (all moves when they are fewer).
+      checks:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          How far crossover may deform a part and sink it into another (fame.evolution.placement,
+          fame.evolution.overlap); checked before any work.
+        properties:
+          scale_range:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            default: [0.5, 2.0]
+            description: >-
+              Range of a placed part's uniform scale (the geometric mean of its per-axis scales)
+              against the part it first came from; low <= 1 <= high. A fit out of range is
+              replaced by the next fit, or projected into it.
+          max_aspect:
+            type: number
+            minimum: 1
+            default: 3.0
+            description: >-
+              Largest ratio of a placed part's per-axis scales against its source (the seed's
+              3, section 3.2, figure 3.6, for every part).
+          interpenetration:
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.25
+            description: >-
+              Largest share of a part's volume inside a part of another original shape; an
+              offspring beyond it is dropped with the reason interpenetration.
       deletions:
         type: boolean
         default: false

@@ -328,3 +328,43 @@ def test_the_ranking_gives_the_best_of_each_category_first():
     assert varied_best(ranked, 3) == ["a", "c", "e"]
     assert varied_best(ranked, 4) == ["a", "c", "e", "b"]
     assert varied_best(ranked[:2], 4) == ["a", "b"]
+
+
+def test_the_checks_of_the_config_are_refused_out_of_range_with_the_key():
+    from fame.evolution.placement import BOUNDS
+    from fame.evolution.settings import evolution_checks
+
+    default = evolution_checks(None)
+    assert default["bounds"] == BOUNDS and default["interpenetration"] == 0.25
+    mine = evolution_checks({"scale_range": [0.6, 1.5], "max_aspect": 2, "interpenetration": 0})
+    assert mine["bounds"].scale == (0.6, 1.5) and mine["bounds"].aspect == 2.0
+    for bad, key in (({"scale_range": [1.2, 2]}, "scale_range"),
+                     ({"scale_range": [0.5]}, "scale_range"),
+                     ({"scale_range": [0, 2]}, "scale_range"),
+                     ({"max_aspect": 0.5}, "max_aspect"),
+                     ({"interpenetration": -0.1}, "interpenetration"),
+                     ({"interpenetration": True}, "interpenetration"),
+                     ({"overlap": 0.2}, "unknown keys")):
+        with pytest.raises(FameError, match=key) as info:
+            evolution_checks(bad)
+        assert "evolution/checks" in str(info.value)
+
+
+def test_a_plan_records_its_bounds_and_its_replay_keeps_them(population):
+    from fame.evolution.placement import Bounds, in_bounds
+
+    tight = Bounds((0.8, 1.25), 1.5)
+    data, shapes = X.plan(population, 1, [], 8, 0, 14, params=PARAMS, bounds=tight,
+                          interpenetration=0.1)
+    assert data["bounds"] == {"scale": [0.8, 1.25], "aspect": 1.5}
+    assert data["interpenetration"] == 0.1 and X.plan_bounds(data) == tight
+    loose, _ = X.plan(population, 1, [], 8, 0, 14, params=PARAMS)
+    assert loose["tag"] != data["tag"]  # other bounds, another plan
+    for c in data["candidates"]:
+        if c["status"] != "composed":
+            continue
+        shape = X.replay(c, population, 1, X.plan_bounds(data))
+        assert shape.to_json() == shapes[c["id"]].to_json()
+        for part in shape.parts:
+            if "scale" in part.meta:
+                assert in_bounds(part.meta["scale"], [np.ones(3)], tight), part.meta

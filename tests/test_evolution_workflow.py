@@ -89,8 +89,11 @@ def test_generations_resume_select_and_rest(workdir):
     assert run.returncode == 0, run.stderr[-3000:]
     plan = read(res / "gen1" / "crossover.json")
     cands = read(res / "gen1" / "candidates.json")
-    assert cands["candidates"] == 16 == len(plan["candidates"])
-    assert sum(cands["statuses"].values()) == 16
+    # moves are tried until 16 are composed in one piece (at most 4 x 16 tried)
+    tried = len(plan["candidates"])
+    assert cands["candidates"] == tried == sum(cands["statuses"].values())
+    assert 16 <= tried <= 64
+    assert sum(c["status"] == "composed" for c in plan["candidates"]) == 16 or tried == 64
     assert cands["offspring"] >= 3, cands["reasons"]
     ranked = read(res / "gen1" / "ranked.json")
     kept = [c["id"] for c in cands["shapes"] if c["status"] == "ranked"]
@@ -108,7 +111,7 @@ def test_generations_resume_select_and_rest(workdir):
     assert (res / "gen1" / "gallery.png").stat().st_size > 10_000
     assert (res / "evolved" / "lineage.png").stat().st_size > 10_000
     stats = read(res / "evolved" / "stats.json")
-    assert stats["shapes"] == 4 and stats["generations"][0]["candidates"] == 16
+    assert stats["shapes"] == 4 and stats["generations"][0]["candidates"] == tried
 
     dry = snakemake(workdir, *targets(1), "-n")
     assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr

@@ -138,8 +138,19 @@ def test_the_room_is_at_human_size_in_the_shapes_units():
                     {"normalisation": {"scale": 100.0}})
     size = R.size_of(guessed)
     diagonal = float(np.linalg.norm(np.ptp(cm.vertices, axis=0)))
-    assert size["from"] == "category estimate"
+    assert size["from"] == "size of a chair"
     assert np.isclose(size["metres_per_unit"], R.category_sizes()["chair"] / diagonal)
+    # an import of no category takes its predicted one, else the median category's size
+    from fame.functionality.scoring import apply_labels
+
+    unknown = Shape(cm.id, [], cm.parts, cm.vertices, cm.faces, cm.face_part, None,
+                    {"normalisation": {"scale": 100.0}})
+    assert R.size_of(unknown)["from"] == "size of the median category"
+    apply_labels(unknown, {"labels": {str(p.id): p.label for p in cm.parts},
+                           "category": "sofa"})
+    assert R.size_of(unknown) == {"metres_per_unit": R.category_sizes()["sofa"] / diagonal,
+                                  "from": "size of a sofa"}
+    assert R.rooms(unknown)  # measured, no crash
 
 
 def test_the_category_sizes_are_the_librarys():

@@ -102,7 +102,7 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside") -> Shape:
 
 
 def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=None,
-             contacts_donor=None) -> Shape:
+             contacts_donor=None, bounds=None) -> Shape:
     """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
 
     The incoming group is placed by :mod:`fame.evolution.placement` (box alignment, then
@@ -116,6 +116,8 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
         Part ids of the group leaving ``target`` and of the group coming from ``donor``.
     contacts_target, contacts_donor : dict, optional
         Their contacts artefacts (computed with the default parameters if not given).
+    bounds : fame.evolution.placement.Bounds, optional
+        How far a part may change against its source (the default bounds if not given).
 
     Returns
     -------
@@ -154,9 +156,10 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     fits = ([("refined", refined)] if refined.refined else []) + [
         ("initial", first), ("source size", placement.source_size(first, refined,
                                                                   list(priors.values())))]
-    fit_name, placed = placement.choose_fit(fits, list(priors.values()))
+    bounds = bounds or placement.BOUNDS
+    fit_name, placed = placement.choose_fit(fits, list(priors.values()), bounds)
     vb, scales = _place(vb, fb, pb, placed, priors,
-                        placement.part_anchors(contacts_donor, incoming))
+                        placement.part_anchors(contacts_donor, incoming), bounds)
     shift = snap(va, fa, vb, fb)
     vb = vb + shift
     shape = _assemble(target, keep, (va, fa, pa), donor, incoming, (vb, fb, pb), shape_id,
@@ -194,7 +197,7 @@ def snap(kept_vertices, kept_faces, vertices, faces) -> np.ndarray:
     return step * (1 - SNAP_LEFT * diagonal / distance[k])
 
 
-def _place(vertices, faces, face_part, placed, priors, anchors=None) -> tuple:
+def _place(vertices, faces, face_part, placed, priors, anchors=None, bounds=None) -> tuple:
     """A group's vertices placed part by part (:func:`fame.evolution.placement.place_part`,
     about each part's ``anchors`` entry), and each part's new scale against its source."""
     from . import placement
@@ -203,12 +206,13 @@ def _place(vertices, faces, face_part, placed, priors, anchors=None) -> tuple:
     for pid in np.unique(face_part):
         used = np.unique(faces[face_part == pid])
         out[used], applied = placement.place_part(vertices[used], placed, priors[int(pid)],
-                                                  anchors.get(int(pid)))
+                                                  anchors.get(int(pid)),
+                                                  bounds or placement.BOUNDS)
         scales[int(pid)] = priors[int(pid)] * applied
     return out, scales
 
 
-def insert(target, donor, incoming, shape_id: str, contacts_donor=None) -> Shape:
+def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=None) -> Shape:
     """Part group insertion: ``incoming`` parts of ``donor`` join the whole ``target``.
 
     The group goes where its offset to its labeled neighbours in ``donor``
@@ -233,9 +237,10 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None) -> Shape
         raise FameError(f"cannot insert parts {sorted(incoming)} of {donor.id}: {target.id} has "
                         f"none of their neighbours' labels {sorted(offsets)}", target.id)
     priors = {pid: placement.prior_scale(donor.part(pid)) for pid in incoming}
-    fit_name, placed = placement.choose_fit([("context", placed)], list(priors.values()))
+    bounds = bounds or placement.BOUNDS
+    fit_name, placed = placement.choose_fit([("context", placed)], list(priors.values()), bounds)
     vb, scales = _place(vb, fb, pb, placed, priors,
-                        placement.part_anchors(contacts_donor, incoming))
+                        placement.part_anchors(contacts_donor, incoming), bounds)
     kept = _kept(target, target.part_ids)
     shift = snap(kept[0], kept[1], vb, fb)
     vb = vb + shift

@@ -42,6 +42,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import FameError
+from . import placement
+from .overlap import INTERPENETRATION
 from .plans import TAG_DIGITS, offspring_id, plan_digest
 from .pool import (allowed_outgoing, can_rejoin, evolution_groups, labels_of, neighbours,
                    pieces_left, signature)
@@ -174,10 +176,13 @@ class Builder:
         The offspring's id.
     allowed_groups : list of Group
         The target's groups that may leave it (no required label).
+    bounds : fame.evolution.placement.Bounds, optional
+        How far a placed part may change against its source.
     """
 
-    def __init__(self, member: Member, shape_id: str, allowed_groups=()):
+    def __init__(self, member: Member, shape_id: str, allowed_groups=(), bounds=None):
         self.target = member
+        self.bounds = bounds
         self.allowed_groups = list(allowed_groups)
         self.shape = member.shape
         self.id = shape_id
@@ -196,8 +201,11 @@ class Builder:
         from .compose import exchange
 
         offset = max(self.shape.part_ids) + 1
-        shape = exchange(self.shape, outgoing, donor.shape, incoming, self.id,
-                         self._target_contacts(), donor.contacts)
+        try:
+            shape = exchange(self.shape, outgoing, donor.shape, incoming, self.id,
+                             self._target_contacts(), donor.contacts, self.bounds)
+        except placement.OutOfBounds as exc:
+            raise Dropped(str(exc)) from None
         self._record(shape, offset, donor, incoming, "exchange", outgoing, label, note)
 
     def insert(self, donor: Member, incoming, label=None, check_place: bool = True) -> None:
@@ -214,9 +222,12 @@ class Builder:
 
         offset = max(self.shape.part_ids) + 1
         try:
-            shape = insert(self.shape, donor.shape, incoming, self.id, donor.contacts)
+            shape = insert(self.shape, donor.shape, incoming, self.id, donor.contacts,
+                           self.bounds)
         except FameError as exc:
             raise Dropped(f"insertion impossible: {exc.message}") from None
+        except placement.OutOfBounds as exc:
+            raise Dropped(str(exc)) from None
         new = [p for p in shape.part_ids if p >= offset]
         occupant = occupying_part(self.shape, shape.subset(new).vertices) if check_place else None
         if occupant is None:
@@ -311,7 +322,7 @@ def occupying_part(shape, placed_vertices):
 
 
 def build(move: dict, shape_id: str, population: dict, required, rng, pool: list,
-          generation: int):
+          generation: int, bounds=None):
     """Compose one candidate: its first step, then the labels still missing.
 
     Returns
@@ -326,7 +337,7 @@ def build(move: dict, shape_id: str, population: dict, required, rng, pool: list
     """
     required = set(required)
     a, b = population[move["target"]], population[move["partner"]]
-    builder = Builder(a, shape_id, allowed_outgoing(a.groups, required))
+    builder = Builder(a, shape_id, allowed_outgoing(a.groups, required), bounds)
     missing_before = required - labels_of(a.shape)
     first_label = _label_added(move["incoming"], b, missing_before)
     if move["operation"] == "insertion":
@@ -400,7 +411,8 @@ def clone_of(shape, population: dict, parent_points: dict):
 
 
 def plan(population: dict, generation: int, required, budget: int, seed: int,
-         max_units: int, log=None, deletions: bool = False, inputs: str = "", params=None):
+         max_units: int, log=None, deletions: bool = False, inputs: str = "", params=None,
+         bounds=None, interpenetration=None):
     """The crossover plan of one generation and its composed offspring.
 
     Parameters
@@ -424,6 +436,13 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         shape); it enters the plan's digest, so a remade parent makes another plan.
     params : fame.preprocess.PreprocessParams, optional
         The contact detection of the connectivity test (default parameters if not given).
+    bounds : fame.evolution.placement.Bounds, optional
+        How far a placed part may change against its source (recorded in the plan's
+        ``bounds``, which its replay uses).
+    interpenetration : float, optional
+        The offspring jobs' largest share of a part inside a part of another original
+        shape (recorded in the plan; default
+        :data:`fame.evolution.offspring.INTERPENETRATION`).
 
     Returns
     -------
@@ -438,6 +457,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     from ..functionality.matching import shape_units
 
     required = sorted(set(required))
+    bounds = bounds or placement.BOUNDS
     pool = [g for m in population.values() for g in m.groups]
     carried = set().union(*(labels_of(m.shape) for m in population.values())) \
         if population else set()
@@ -464,7 +484,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
                           "incoming": move["incoming"]}}
         rng = np.random.default_rng([seed, generation, k])
         try:
-            builder = build(move, cid, population, required, rng, pool, generation)
+            builder = build(move, cid, population, required, rng, pool, generation, bounds)
             shape = builder.shape
             shape.lineage = builder.lineage(generation, population)
             units = len(shape_units(shape))
@@ -495,6 +515,9 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         if log and len(candidates) % 25 == 0:
             log(f"composed {len(candidates)} of {len(drawn)} candidates")
     data = {"format": FORMAT, "generation": generation, "seed": seed, "constraints": required,
+            "bounds": {"scale": list(bounds.scale), "aspect": bounds.aspect},
+            "interpenetration": INTERPENETRATION if interpenetration is None
+            else interpenetration,
             "budget": budget, "moves": len(all_moves), "drawn": len(drawn),
             "population": {sid: {"groups": len(m.groups), "labels": sorted(labels_of(m.shape)),
                                  "parts": len(m.shape.parts)}
@@ -506,28 +529,40 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     return data, shapes
 
 
-def replay(entry: dict, population: dict, generation: int):
-    """The offspring of a composed plan entry, rebuilt exactly from its recorded steps.
+def replay(entry: dict, population: dict, generation: int, bounds=None):
+    """The offspring of a composed plan entry, rebuilt exactly from its recorded steps
+    (``bounds``: the plan's, :func:`plan_bounds`).
 
     Raises
     ------
     FameError
         If a step no longer applies (the plan does not fit the population).
     """
-    builder = Builder(population[entry["target"]], entry["id"])
-    for step in entry["steps"]:
-        if step["operation"] == "deletion":
-            builder.delete(step["outgoing"])
-            continue
-        donor = population[step["donor"]]
-        if step["operation"] == "exchange":
-            builder.exchange(step["outgoing"], donor, step["incoming"], step["label"],
-                             step.get("note"))
-        else:
-            builder.insert(donor, step["incoming"], step["label"], check_place=False)
+    builder = Builder(population[entry["target"]], entry["id"], bounds=bounds)
+    for k, step in enumerate(entry["steps"]):
+        try:
+            if step["operation"] == "deletion":
+                builder.delete(step["outgoing"])
+                continue
+            donor = population[step["donor"]]
+            if step["operation"] == "exchange":
+                builder.exchange(step["outgoing"], donor, step["incoming"], step["label"],
+                                 step.get("note"))
+            else:
+                builder.insert(donor, step["incoming"], step["label"], check_place=False)
+        except Dropped as exc:
+            raise FameError(f"step {k + 1} of {entry['id']} no longer applies ({exc}): the plan "
+                            "was made by another version of FAME; re-run its generation with "
+                            "--forcerun crossover", entry["id"]) from None
     shape = builder.shape
     shape.lineage = builder.lineage(generation, population)
     return shape
+
+
+def plan_bounds(data: dict):
+    """The :class:`~fame.evolution.placement.Bounds` a plan was composed with."""
+    b = data.get("bounds")
+    return placement.Bounds(tuple(b["scale"]), b["aspect"]) if b else placement.BOUNDS
 
 
 def shards(data: dict, size: int) -> list:

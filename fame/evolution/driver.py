@@ -66,7 +66,8 @@ def evolve(out_dir, parents: dict, settings: dict, model_files, params, workers:
                                     settings["crossovers"], settings["seed"],
                                     settings["group_max_added"], settings["max_units"],
                                     settings["shard_size"], log,
-                                    settings.get("deletions", False))
+                                    settings.get("deletions", False), params,
+                                    settings.get("checks"))
             shard_paths = [gen_dir / "shards" / f"{k}.json" for k in range(len(plan["shards"]))]
             args = [(plan_path, k, selected, model_files, params, settings["search"],
                      settings["group_max_added"], path) for k, path in enumerate(shard_paths)]

@@ -2,7 +2,9 @@
 
 After the offspring jobs, :func:`aggregate` gathers every candidate of the plan
 with its final status into ``candidates.json`` (``ranked``, ``not_diverse``,
-or ``dropped`` with its reason, counted by kind), sets aside the valid
+or ``dropped`` with its reason, counted by kind; each composed one with its
+``checks``: its worst ``overlap`` of parts of different origins and the
+``rooms`` of its seats and beds), sets aside the valid
 offspring that are clones of a better ranked one (``not_diverse``, with
 ``clone_of`` and the reason kind ``clone``), keeps the most distinct
 ``fraction`` of the other valid offspring by farthest point sampling on their light
@@ -29,7 +31,7 @@ REASON_KINDS = (
     ("insertion impossible", "insertion_impossible"),
     ("insertion place taken", "place_taken"), ("disconnected", "disconnected"),
     ("unstable", "unstable"), ("interpenetration", "interpenetration"), ("clone", "clone"),
-    ("room blocked", "room_blocked"),
+    ("room blocked", "room_blocked"), ("placement out of bounds", "out_of_bounds"),
 )
 
 
@@ -110,7 +112,8 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
                 raise FameError(f"candidate {c['id']} has no offspring record", gen_dir)
             entry.update(validity=r["validity"], labels=r["labels"], units=r["units"],
                          parents=r["parents"], operation=r["operation"],
-                         signature=r["signature"])
+                         signature=r["signature"],
+                         checks={"overlap": r.get("overlap"), "rooms": r.get("rooms")})
             if c["id"] in twins:
                 twin = twins[c["id"]]
                 entry.update(status="not_diverse", s_p=r["s_p"], s_m=r["s_m"],

@@ -32,12 +32,11 @@ from pathlib import Path
 from ..atomic import write_json
 from ..errors import FameError
 from ..schemas import read_json
+from .crossover import plan_bounds
+from .overlap import INTERPENETRATION
 
 #: Record format; a record of another format is never reused (what it holds has changed).
 FORMAT = "fame-offspring-record/3"
-#: Largest share of a part's volume that may lie inside a part of another original shape
-#: (:func:`fame.evolution.overlap.worst_overlap`); beyond, the candidate is dropped.
-INTERPENETRATION = 0.25
 
 
 @dataclass(frozen=True)
@@ -47,6 +46,22 @@ class SearchSettings:
     method: str = "reverse-beam"
     width: int = 2
     start_parts: int = 3
+
+
+@dataclass(frozen=True)
+class Checks:
+    """What an offspring job checks besides connectivity and stability (config
+    ``evolution.checks``): the plan's placement ``bounds`` and the largest
+    ``interpenetration``."""
+
+    bounds: object = None
+    interpenetration: float = INTERPENETRATION
+
+    def __post_init__(self):
+        if self.bounds is None:
+            from .placement import BOUNDS
+
+            object.__setattr__(self, "bounds", BOUNDS)
 
 
 def digest(paths) -> str:
@@ -85,7 +100,7 @@ def paths(gen_dir, sid: str, valid: bool = True) -> dict:
 
 
 def process(entry: dict, population: dict, models: dict, params, search: SearchSettings,
-            gen_dir, generation: int, key: str, times=None) -> dict:
+            gen_dir, generation: int, key: str, times=None, checks=None) -> dict:
     """Make, check, score and describe one candidate; write its artefacts and record.
 
     Returns
@@ -100,7 +115,10 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     times : dict, optional
         Filled with the seconds of each step (``compose``, ``preprocess``,
         ``match``, ``lfd``), for the job's log; records hold no timings.
+    checks : Checks, optional
+        The plan's bounds and the largest interpenetration (the defaults if not given).
     """
+    checks = checks or Checks()
     times = {} if times is None else times
     clock = [time.perf_counter()]
 
@@ -122,7 +140,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     from .overlap import worst_overlap
     from .pool import labels_of, signature
 
-    shape = replay(entry, population, generation)
+    shape = replay(entry, population, generation, checks.bounds)
     lap("compose")
     cloud = sample(shape, params)
     found = contacts(shape, params)
@@ -135,7 +153,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
                   "components")
     elif not validity["stable"]:
         reason = "unstable: the centre of mass is outside the ground contact hull"
-    elif worst["share"] > INTERPENETRATION:
+    elif worst["share"] > checks.interpenetration:
         small, big = worst["parts"]
         reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
                   f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
@@ -154,7 +172,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     lap("preprocess")
     record = {"format": FORMAT, "id": shape.id, "generation": generation, "key": key,
               "status": "offspring" if reason is None else "dropped", "reason": reason,
-              "validity": validity, "overlap": worst, "labels": sorted(labels_of(shape)),
+              "validity": validity, "overlap": worst, "rooms": room, "labels": sorted(labels_of(shape)),
               "parents": shape.lineage["parents"], "operation": shape.lineage["operation"],
               "signature": signature(shape), "units": len(shape_units(shape)),
               "parts": len(shape.parts)}
@@ -206,7 +224,9 @@ def run_shard(plan: dict, ids, population: dict, models: dict, params, search: S
     missing = [i for i in ids if i not in entries or entries[i]["status"] != "composed"]
     if missing:
         raise FameError(f"shard names candidates {missing} that the plan did not compose")
-    settings = {"search": asdict(search), "preprocess": asdict(params)}
+    checks = Checks(plan_bounds(plan), plan.get("interpenetration", INTERPENETRATION))
+    settings = {"search": asdict(search), "preprocess": asdict(params),
+                "interpenetration": checks.interpenetration}
     records = []
     for k, cid in enumerate(ids, 1):
         key = record_key(entries[cid], settings, inputs_digest)
@@ -218,7 +238,7 @@ def run_shard(plan: dict, ids, population: dict, models: dict, params, search: S
         else:
             times = {}
             record = process(entries[cid], population, models, params, search, gen_dir,
-                             plan["generation"], key, times)
+                             plan["generation"], key, times, checks)
             scores = f", s_p {record['s_p']:.3f}, s_m {record['s_m']}" if "s_p" in record else ""
             log(f"[{k}/{len(ids)}] {cid}: {record['status']}"
                 f"{' (' + record['reason'] + ')' if record['reason'] else ''}{scores}; "

@@ -15,6 +15,9 @@ from ..solids import Solid
 
 #: Voxels along the longest side of a shape's box (parts that are not closed and convex).
 VOXELS = 64
+#: Default largest share of a part's volume that may lie inside a part of another original
+#: shape (config ``evolution.checks.interpenetration``); beyond, an offspring is dropped.
+INTERPENETRATION = 0.25
 
 
 def _boxes(shape) -> dict:

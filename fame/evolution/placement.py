@@ -29,7 +29,9 @@ for every part of the group, that scale times the fit's has a uniform part
 :data:`MAX_ASPECT` apart (:func:`in_bounds`). :func:`choose_fit` tries the fits
 in order (the refined alignment, the initial alignment, the source size moved
 to the same place) and keeps the first within :data:`TOLERANCE` of the bounds,
-else the nearest; a part whose scale under the kept fit is out of bounds is
+else the nearest, unless the fits that fill the place are all more than
+:data:`FAR` out of bounds (the group does not belong there: the candidate is
+dropped); a part whose scale under the kept fit is out of bounds is
 projected into them (:func:`bounded`) about where it touches the rest of its
 source (:func:`place_part`), so that no part becomes a pillar, a crumb or a
 sliver and it still meets what it touched.
@@ -50,6 +52,26 @@ SCALE_RANGE = (0.5, 2.0)
 #: Largest ratio of a part's per-axis scales against its source part: the seed's
 #: threshold for restoring a labeled part's proportions (3.2, figure 3.6), for all parts.
 MAX_ASPECT = 3.0
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """How far a placed part may change against its source (config ``evolution.checks``).
+
+    Attributes
+    ----------
+    scale : (float, float)
+        Range of its uniform scale (:data:`SCALE_RANGE` by default).
+    aspect : float
+        Largest ratio of its per-axis scales (:data:`MAX_ASPECT` by default).
+    """
+
+    scale: tuple = SCALE_RANGE
+    aspect: float = MAX_ASPECT
+
+
+#: The default bounds.
+BOUNDS = Bounds()
 #: Least spread of contacts along an axis (share of the box diagonal) for that
 #: axis to be scaled on its own.
 MIN_SPREAD = 0.02
@@ -189,29 +211,29 @@ def prior_scale(part) -> np.ndarray:
     return np.asarray(part.meta.get("scale", (1.0, 1.0, 1.0)), float)
 
 
-def in_bounds(scale, priors) -> bool:
+def in_bounds(scale, priors, bounds: Bounds = BOUNDS) -> bool:
     """Whether a fit's per-axis ``scale`` keeps every part with its ``priors`` in bounds."""
-    lo, hi = SCALE_RANGE
+    lo, hi = bounds.scale
     for prior in priors:
         total = np.asarray(prior, float) * np.asarray(scale, float)
         if (total <= 0).any():
             return False
         uniform = float(np.prod(total)) ** (1 / 3)
-        if not lo <= uniform <= hi or total.max() / total.min() > MAX_ASPECT:
+        if not lo <= uniform <= hi or total.max() / total.min() > bounds.aspect:
             return False
     return True
 
 
-def bounded(scale, prior) -> np.ndarray:
+def bounded(scale, prior, bounds: Bounds = BOUNDS) -> np.ndarray:
     """The per-axis scale nearest ``scale`` (in log space) that keeps a part of ``prior``
     in bounds: its uniform part clipped to :data:`SCALE_RANGE`, each axis's log
     deviation from it clipped to ``log(MAX_ASPECT) / 2`` and centred again."""
     prior = np.asarray(prior, float)
     total = np.log(prior * np.maximum(np.asarray(scale, float), 1e-9))
     inside = 1e-5  # strictly inside the bounds, so that rounding keeps it there
-    mean = float(np.clip(total.mean(), np.log(SCALE_RANGE[0]) + inside,
-                         np.log(SCALE_RANGE[1]) - inside))
-    half = np.log(MAX_ASPECT) / 2 - inside
+    mean = float(np.clip(total.mean(), np.log(bounds.scale[0]) + inside,
+                         np.log(bounds.scale[1]) - inside))
+    half = np.log(bounds.aspect) / 2 - inside
     spread = np.clip(total - total.mean(), -half, half)
     spread -= spread.mean()  # the range stays at most log(MAX_ASPECT)
     return np.exp(mean + spread) / prior
@@ -231,14 +253,27 @@ def source_size(initial: Placement, refined: Placement, priors) -> Placement:
 TOLERANCE = float(np.log(1.25))
 
 
-def excess(fit: Placement, priors) -> float:
+#: A group whose fits all need more than this change (log of the factor) to come in bounds
+#: does not belong in the place it would take (a chair's back in place of its legs): the
+#: candidate is dropped rather than the group kept at its size in a place it cannot fill.
+FAR = float(np.log(2.0))
+
+
+class OutOfBounds(Exception):
+    """No fit of a group comes near enough the bounds (:data:`FAR`); the message says how far."""
+
+
+def excess(fit: Placement, priors, bounds: Bounds = BOUNDS) -> float:
     """How far a fit is out of bounds: the largest log change :func:`bounded` makes."""
-    return max(float(np.abs(np.log(bounded(fit.scale, p)) - np.log(np.maximum(fit.scale, 1e-9)))
-                     .max()) for p in priors)
+    return max(float(np.abs(np.log(bounded(fit.scale, p, bounds))
+                            - np.log(np.maximum(fit.scale, 1e-9))).max()) for p in priors)
 
 
-def choose_fit(fits, priors):
+def choose_fit(fits, priors, bounds: Bounds = BOUNDS):
     """The first fit within :data:`TOLERANCE` of the bounds, else the one nearest them.
+
+    The source size is a fallback of the fits that fill the place: where each of those
+    is more than :data:`FAR` out of bounds, :class:`OutOfBounds` is raised.
 
     Parameters
     ----------
@@ -254,14 +289,20 @@ def choose_fit(fits, priors):
         into the bounds (:func:`place_part` does it).
     placement : Placement
     """
-    measured = [(name, fit, excess(fit, priors)) for name, fit in fits]
+    measured = [(name, fit, excess(fit, priors, bounds)) for name, fit in fits]
+    fitting = [m for m in measured if m[0] != "source size"]
+    if fitting and min(m[2] for m in fitting) > FAR:
+        name, _, out = min(fitting, key=lambda m: m[2])
+        raise OutOfBounds(f"placement out of bounds: its nearest fit ({name}) would scale it "
+                          f"{np.exp(out):.1f} times past the bounds")
     chosen = next((m for m in measured if m[2] <= TOLERANCE), None) or \
         min(measured, key=lambda m: m[2])
     name, fit, out = chosen
     return (f"{name} (bounded)" if out > 1e-9 else name), fit
 
 
-def place_part(vertices, placement: Placement, prior, anchor=None) -> tuple:
+def place_part(vertices, placement: Placement, prior, anchor=None,
+               bounds: Bounds = BOUNDS) -> tuple:
     """A part's vertices under a group's fit, its scale bounded for the part's ``prior``.
 
     The part's ``anchor`` (where it touches the rest of its source shape, else
@@ -276,8 +317,8 @@ def place_part(vertices, placement: Placement, prior, anchor=None) -> tuple:
         The scale applied to the part.
     """
     vertices = np.asarray(vertices, float)
-    scale = placement.scale if in_bounds(placement.scale, [prior]) else \
-        bounded(placement.scale, prior)
+    scale = placement.scale if in_bounds(placement.scale, [prior], bounds) else \
+        bounded(placement.scale, prior, bounds)
     if anchor is None:
         anchor = vertices.min(axis=0) / 2 + vertices.max(axis=0) / 2
     anchor = np.asarray(anchor, float)

@@ -50,7 +50,7 @@ def start(ids, shape_paths, selection, out, log=print) -> dict:
 
 def crossover(selected_path, out, constraints, budget: int, seed: int, max_added: int,
               max_units: int, shard_size: int, log=print, deletions: bool = False,
-              params=None) -> dict:
+              params=None, checks=None) -> dict:
     """A generation's checkpoint: the crossover plan (``crossover.json``).
 
     The plan's offspring ids carry its tag; a folder that holds another plan is
@@ -67,8 +67,11 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
     log(f"generation {generation}: population {', '.join(population)}; part groups {pool}; "
         f"constraints {constraints or 'none'}")
     inputs = json.dumps([[e["id"], e["digest"]] for e in selected["shapes"]])
+    from .settings import evolution_checks
+
+    checks = evolution_checks(checks)
     data, _ = plan(population, generation, constraints, budget, seed, max_units, log, deletions,
-                   inputs, params)
+                   inputs, params, checks["bounds"], checks["interpenetration"])
     gen_dir = Path(out).parent
     tag = choose_tag(data["digest"], gen_dir)
     if tag != data["tag"]:

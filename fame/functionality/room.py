@@ -70,9 +70,9 @@ def size_of(shape) -> dict:
     dict
         ``metres_per_unit`` and ``from``: ``recorded`` (``meta["size"]``, which
         imports with manifest units and offspring carry), ``library`` (no
-        normalisation: made in metres), or ``category estimate`` (the typical
-        size of the shape's first category over its box diagonal; the median
-        of all categories where it has none).
+        normalisation: made in metres), or ``size of a CATEGORY`` (the typical
+        size of the shape's first category, else its predicted one, over its box
+        diagonal), or ``size of the median category`` where it has neither.
     """
     recorded = shape.meta.get("size")
     if recorded and recorded.get("metres_per_unit"):
@@ -81,10 +81,11 @@ def size_of(shape) -> dict:
     if "normalisation" not in shape.meta:
         return {"metres_per_unit": 1.0, "from": "library"}
     sizes = category_sizes()
-    typical = next((sizes[c] for c in shape.categories if c in sizes),
-                   float(np.median(list(sizes.values()))))
+    known = [c for c in [*shape.categories, shape.meta.get("predicted_category")] if c in sizes]
+    typical = sizes[known[0]] if known else float(np.median(list(sizes.values())))
     diagonal = float(np.linalg.norm(np.ptp(shape.vertices, axis=0))) or 1.0
-    return {"metres_per_unit": typical / diagonal, "from": "category estimate"}
+    return {"metres_per_unit": typical / diagonal,
+            "from": f"size of a {known[0]}" if known else "size of the median category"}
 
 
 def metres_per_unit(shape) -> float:

@@ -179,7 +179,14 @@ def shape_labels(shape, props, models) -> dict:
 
 
 def apply_labels(shape, labels: dict):
-    """Set the parts' labels of ``shape`` from a labels artefact (in place); return it."""
+    """Set the parts' labels of ``shape`` from a labels artefact (in place); return it.
+
+    A shape of no category keeps the artefact's predicted one in
+    ``meta["predicted_category"]`` (the size a person's room is measured at takes it,
+    :func:`fame.functionality.room.size_of`).
+    """
     for p in shape.parts:
         p.label = labels["labels"].get(str(p.id))
+    if not shape.categories and labels.get("category"):
+        shape.meta["predicted_category"] = labels["category"]
     return shape
