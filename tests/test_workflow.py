@@ -86,7 +86,10 @@ def test_workflow_runs_and_resumes(workdir):
     retrieval = json.loads((res / "lfd" / "library" / "retrieval.json").read_text())
     assert 0 <= retrieval["precision_at_1"] <= 1
     candidates = json.loads((res / "gen1" / "candidates.json").read_text())
-    assert candidates["candidates"] == 4 and candidates["generation"] == 1
+    plan = json.loads((res / "gen1" / "crossover.json").read_text())
+    composed = sum(c["status"] == "composed" for c in plan["candidates"])
+    assert candidates["generation"] == 1 and candidates["candidates"] == len(plan["candidates"])
+    assert composed == 4 or candidates["candidates"] == 16  # 4 composed, or 4 x 4 moves tried
     assert (res / "evolved" / "lineage.png").exists() and (res / "gen1" / "gallery.png").exists()
     again = snakemake(workdir)
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr

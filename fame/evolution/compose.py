@@ -102,7 +102,7 @@ def join(a, parts_a, b, parts_b, shape_id: str, place: str = "beside") -> Shape:
 
 
 def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=None,
-             contacts_donor=None, bounds=None) -> Shape:
+             contacts_donor=None, bounds=None, snapping: bool = True) -> Shape:
     """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
 
     The incoming group is placed by :mod:`fame.evolution.placement` (box alignment, then
@@ -117,7 +117,10 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     contacts_target, contacts_donor : dict, optional
         Their contacts artefacts (computed with the default parameters if not given).
     bounds : fame.evolution.placement.Bounds, optional
-        How far a part may change against its source (the default bounds if not given).
+        How far a part may change against its source (the default bounds if not given;
+        :data:`fame.evolution.placement.THESIS` is the seed's own placement).
+    snapping : bool
+        Move a group that touches no kept part against the nearest (:func:`snap`).
 
     Returns
     -------
@@ -159,8 +162,9 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
     bounds = bounds or placement.BOUNDS
     fit_name, placed = placement.choose_fit(fits, list(priors.values()), bounds)
     vb, scales = _place(vb, fb, pb, placed, priors,
-                        placement.part_anchors(contacts_donor, incoming), bounds)
-    shift = snap(va, fa, vb, fb)
+                        placement.part_anchors(contacts_donor, incoming), bounds,
+                        [p.id for p in donor.parts if p.label is not None])
+    shift = snap(va, fa, vb, fb) if snapping else np.zeros(3)
     vb = vb + shift
     shape = _assemble(target, keep, (va, fa, pa), donor, incoming, (vb, fb, pb), shape_id,
                       "exchange", outgoing, scales)
@@ -197,9 +201,11 @@ def snap(kept_vertices, kept_faces, vertices, faces) -> np.ndarray:
     return step * (1 - SNAP_LEFT * diagonal / distance[k])
 
 
-def _place(vertices, faces, face_part, placed, priors, anchors=None, bounds=None) -> tuple:
+def _place(vertices, faces, face_part, placed, priors, anchors=None, bounds=None,
+           labeled=()) -> tuple:
     """A group's vertices placed part by part (:func:`fame.evolution.placement.place_part`,
-    about each part's ``anchors`` entry), and each part's new scale against its source."""
+    about each part's ``anchors`` entry; ``labeled``: the parts with a label), and each
+    part's new scale against its source."""
     from . import placement
 
     out, scales, anchors = vertices.copy(), {}, anchors or {}
@@ -207,17 +213,21 @@ def _place(vertices, faces, face_part, placed, priors, anchors=None, bounds=None
         used = np.unique(faces[face_part == pid])
         out[used], applied = placement.place_part(vertices[used], placed, priors[int(pid)],
                                                   anchors.get(int(pid)),
-                                                  bounds or placement.BOUNDS)
+                                                  bounds or placement.BOUNDS,
+                                                  int(pid) in set(labeled))
         scales[int(pid)] = priors[int(pid)] * applied
     return out, scales
 
 
-def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=None) -> Shape:
+def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=None,
+           snapping: bool = True) -> Shape:
     """Part group insertion: ``incoming`` parts of ``donor`` join the whole ``target``.
 
     The group goes where its offset to its labeled neighbours in ``donor``
     matches the offset to the parts of ``target`` with the same labels
-    (:func:`fame.evolution.placement.insertion_placement`); it is not rotated.
+    (:func:`fame.evolution.placement.insertion_placement`), its parts' scales kept in
+    ``bounds`` and the group moved against the target where it touches nothing (as for
+    :func:`exchange`); it is not rotated.
 
     Raises
     ------
@@ -242,7 +252,7 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=N
     vb, scales = _place(vb, fb, pb, placed, priors,
                         placement.part_anchors(contacts_donor, incoming), bounds)
     kept = _kept(target, target.part_ids)
-    shift = snap(kept[0], kept[1], vb, fb)
+    shift = snap(kept[0], kept[1], vb, fb) if snapping else np.zeros(3)
     vb = vb + shift
     shape = _assemble(target, target.part_ids, kept, donor, incoming,
                       (vb, fb, pb), shape_id, "insertion", [], scales)

@@ -64,14 +64,23 @@ class Bounds:
         Range of its uniform scale (:data:`SCALE_RANGE` by default).
     aspect : float
         Largest ratio of its per-axis scales (:data:`MAX_ASPECT` by default).
+    restore : float or None
+        The seed's own rule instead (3.2, figure 3.6): a labeled part whose y or z scale
+        is more than this many times its x scale (or less than its inverse) gets x's
+        scale on that axis, about its box centre (:data:`THESIS`).
     """
 
     scale: tuple = SCALE_RANGE
     aspect: float = MAX_ASPECT
+    restore: float | None = None
 
 
 #: The default bounds.
 BOUNDS = Bounds()
+#: The seed's placement: no bounds, every fit kept as it is, a labeled part's proportions
+#: restored where an axis is scaled more than 3 times against x (the partial-matching
+#: experiment's fixed recipes compose with it).
+THESIS = Bounds((0.0, float("inf")), float("inf"), restore=3.0)
 #: Least spread of contacts along an axis (share of the box diagonal) for that
 #: axis to be scaled on its own.
 MIN_SPREAD = 0.02
@@ -265,6 +274,8 @@ class OutOfBounds(Exception):
 
 def excess(fit: Placement, priors, bounds: Bounds = BOUNDS) -> float:
     """How far a fit is out of bounds: the largest log change :func:`bounded` makes."""
+    if in_bounds(fit.scale, priors, bounds):
+        return 0.0
     return max(float(np.abs(np.log(bounded(fit.scale, p, bounds))
                             - np.log(np.maximum(fit.scale, 1e-9))).max()) for p in priors)
 
@@ -302,13 +313,16 @@ def choose_fit(fits, priors, bounds: Bounds = BOUNDS):
 
 
 def place_part(vertices, placement: Placement, prior, anchor=None,
-               bounds: Bounds = BOUNDS) -> tuple:
+               bounds: Bounds = BOUNDS, labeled: bool = False) -> tuple:
     """A part's vertices under a group's fit, its scale bounded for the part's ``prior``.
 
     The part's ``anchor`` (where it touches the rest of its source shape, else
     its box centre) goes where the fit puts it, and the part is scaled about it
     by :func:`bounded` (the fit's own scale where it is in bounds), so that a
     bounded leg still meets the seat it hangs from.
+
+    Under :data:`THESIS` bounds, a ``labeled`` part follows the seed's rule instead
+    (see :class:`Bounds`).
 
     Returns
     -------
@@ -319,6 +333,12 @@ def place_part(vertices, placement: Placement, prior, anchor=None,
     vertices = np.asarray(vertices, float)
     scale = placement.scale if in_bounds(placement.scale, [prior], bounds) else \
         bounded(placement.scale, prior, bounds)
+    if bounds.restore and labeled:  # the seed's rule, about the part's box centre
+        scale, anchor = np.array(scale, float), None
+        for axis in (1, 2):
+            ratio = scale[axis] / max(scale[0], 1e-12)
+            if ratio > bounds.restore or ratio < 1 / bounds.restore:
+                scale[axis] = scale[0]
     if anchor is None:
         anchor = vertices.min(axis=0) / 2 + vertices.max(axis=0) / 2
     anchor = np.asarray(anchor, float)

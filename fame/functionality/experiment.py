@@ -411,16 +411,22 @@ def crossover_candidates(parents: dict, params, seed: int = 0):
 
 
 def compose_recipe(recipe, parents: dict, contacts=None):
-    """The hybrid of one recipe (``beside``, ``on_top``, ``exchange`` or ``insert``)."""
+    """The hybrid of one recipe (``beside``, ``on_top``, ``exchange`` or ``insert``), placed
+    as the seed places it (:data:`fame.evolution.placement.THESIS`: no bounds, no snap):
+    the experiment measures the searches on the thesis's kind of hybrid, not evolution's
+    checks."""
     from ..evolution.compose import exchange, insert, join
+    from ..evolution.placement import THESIS
 
     a, b = parents[recipe["a"]], parents[recipe["b"]]
     contacts = contacts or {}
     if recipe["place"] == "insert":
-        shape = insert(a, b, recipe["parts_b"], recipe["id"], contacts.get(recipe["b"]))
+        shape = insert(a, b, recipe["parts_b"], recipe["id"], contacts.get(recipe["b"]),
+                       THESIS, snapping=False)
     elif recipe["place"] == "exchange":
         shape = exchange(a, recipe["replaced"], b, recipe["parts_b"], recipe["id"],
-                         contacts.get(recipe["a"]), contacts.get(recipe["b"]))
+                         contacts.get(recipe["a"]), contacts.get(recipe["b"]), THESIS,
+                         snapping=False)
     else:
         shape = join(a, recipe["parts_a"], b, recipe["parts_b"], recipe["id"], recipe["place"])
     shape.meta["recipe"] = dict(recipe)
