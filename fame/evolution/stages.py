@@ -55,6 +55,8 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
 
     The plan's offspring ids carry its tag; a folder that holds another plan is
     moved away first, with every later generation (:func:`fame.evolution.plans.adopt`).
+    ``params`` (the run's preprocessing) is the connectivity test's; ``checks`` is the
+    config's ``evolution.checks`` (:func:`fame.evolution.settings.evolution_checks`).
     """
     from .crossover import plan, retag, shards
     from .plans import adopt, choose_tag
