@@ -15,22 +15,30 @@ import numpy as np
 SAMPLES = 2000
 
 
-def surface_samples(mesh, spacing: float, limit: int = 400_000) -> np.ndarray:
-    """Points on a mesh's surface about ``spacing`` apart (area-weighted), with its vertices."""
-    tri = np.asarray(mesh.vertices, float)[np.asarray(mesh.faces)]
-    area = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    total = float(area.sum())
-    count = int(min(limit, max(1000, total / spacing ** 2)))
-    if total <= 0:
-        return np.asarray(mesh.vertices, float)
-    rng = np.random.default_rng(0)
-    pick = rng.choice(len(tri), count, p=area / total)
+def surface_points(vertices, faces, count: int, seed: int = 0) -> np.ndarray:
+    """``count`` area-weighted points on a triangle mesh (seeded), after its vertices."""
+    vertices = np.asarray(vertices, float)
+    tri = vertices[np.asarray(faces)]
+    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    if not area.sum() > 0:
+        return vertices
+    rng = np.random.default_rng(seed)
+    pick = rng.choice(len(tri), count, p=area / area.sum())
     u, v = rng.random((2, count))
     flip = u + v > 1
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
     t = tri[pick]
     pts = t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
-    return np.concatenate([np.asarray(mesh.vertices, float), pts])
+    return np.concatenate([vertices, pts])
+
+
+def surface_samples(mesh, spacing: float, limit: int = 400_000) -> np.ndarray:
+    """Points on a mesh's surface about ``spacing`` apart (:func:`surface_points`)."""
+    tri = np.asarray(mesh.vertices, float)[np.asarray(mesh.faces)]
+    total = 0.5 * float(np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0],
+                                                 tri[:, 2] - tri[:, 0]), axis=1).sum())
+    count = int(min(limit, max(1000, total / spacing ** 2)))
+    return surface_points(mesh.vertices, mesh.faces, count)
 
 
 def voxel_grid(mesh, pitch: float) -> tuple:

@@ -27,16 +27,9 @@ def _kept(shape, parts):
 
 def _surface(vertices, faces, count=20000, seed=0):
     """Area-weighted surface samples of a triangle mesh, plus its vertices."""
-    tri = vertices[faces]
-    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    rng = np.random.default_rng(seed)
-    pick = rng.choice(len(faces), count, p=area / area.sum()) if area.sum() > 0 else []
-    u, v = rng.random((2, len(pick)))
-    flip = u + v > 1
-    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
-    t = tri[pick]
-    pts = t[:, 0] + u[:, None] * (t[:, 1] - t[:, 0]) + v[:, None] * (t[:, 2] - t[:, 0])
-    return np.concatenate([vertices, pts])
+    from ..solids import surface_points
+
+    return surface_points(vertices, faces, count, seed)
 
 
 def slide_to_contact(a_points, b_points, cell, axis=0) -> float:
@@ -156,11 +149,10 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
                                placement.group_contacts(contacts_target, outgoing), diagonal,
                                placement.box_ratio(vb, vout))
     priors = {pid: placement.prior_scale(donor.part(pid)) for pid in incoming}
-    fits = ([("refined", refined)] if refined.refined else []) + [
-        ("initial", first), ("source size", placement.source_size(first, refined,
-                                                                  list(priors.values())))]
+    fits = ([("refined", refined)] if refined.refined else []) + [("initial", first)]
+    fallback = ("source size", placement.source_size(first, refined, list(priors.values())))
     bounds = bounds or placement.BOUNDS
-    fit_name, placed = placement.choose_fit(fits, list(priors.values()), bounds)
+    fit_name, placed = placement.choose_fit(fits, list(priors.values()), bounds, fallback)
     vb, scales = _place(vb, fb, pb, placed, priors,
                         placement.part_anchors(contacts_donor, incoming), bounds,
                         [p.id for p in donor.parts if p.label is not None])

@@ -34,6 +34,7 @@ from ..errors import FameError
 from ..schemas import read_json
 from .crossover import plan_bounds
 from .overlap import INTERPENETRATION
+from .placement import BOUNDS, Bounds
 
 #: Record format; a record of another format is never reused (what it holds has changed).
 FORMAT = "fame-offspring-record/3"
@@ -54,14 +55,8 @@ class Checks:
     ``evolution.checks``): the plan's placement ``bounds`` and the largest
     ``interpenetration``."""
 
-    bounds: object = None
+    bounds: Bounds = BOUNDS
     interpenetration: float = INTERPENETRATION
-
-    def __post_init__(self):
-        if self.bounds is None:
-            from .placement import BOUNDS
-
-            object.__setattr__(self, "bounds", BOUNDS)
 
 
 def digest(paths) -> str:
@@ -146,7 +141,8 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     found = contacts(shape, params)
     graph = relation_graph(found)
     validity = Validity(shape, graph).report()
-    worst = worst_overlap(shape)
+    solids = {}  # the parts as solids, made once for the overlap and the room checks
+    worst = worst_overlap(shape, solids)
     reason = None
     if not validity["connected"]:
         reason = (f"disconnected: the relation graph has {len(found['graph']['components'])} "
@@ -157,7 +153,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         small, big = worst["parts"]
         reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
                   f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
-    room = rooms(shape)
+    room = rooms(shape, solids)
     blocked = [r for r in room if r["blocked"]]
     if reason is None and blocked:
         r = blocked[0]

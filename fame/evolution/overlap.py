@@ -37,8 +37,9 @@ def worst_overlap(shape, parts: dict | None = None) -> dict:
     ----------
     shape : fame.shape.Shape
     parts : dict, optional
-        Part id -> :class:`Solid` (made here, at 1/:data:`VOXELS` of the shape's
-        longest box side, for the parts whose boxes meet a part of another origin).
+        Part id -> :class:`Solid`; the missing ones of the parts whose boxes meet a part
+        of another origin are made here (at 1/:data:`VOXELS` of the shape's longest box
+        side) and added, so that another check can use them.
 
     Returns
     -------
@@ -55,9 +56,10 @@ def worst_overlap(shape, parts: dict | None = None) -> dict:
     pairs = [(a, b) for i, a in enumerate(ids) for b in ids[i + 1:]
              if origins[a] != origins[b] and np.all(boxes[a][0] <= boxes[b][1])
              and np.all(boxes[b][0] <= boxes[a][1])]
-    if parts is None:
-        pitch = float(np.ptp(shape.vertices, axis=0).max()) / VOXELS
-        parts = {pid: Solid(shape.part_mesh(pid), pitch) for pid in sorted({*sum(pairs, ())})}
+    parts = {} if parts is None else parts
+    pitch = float(np.ptp(shape.vertices, axis=0).max()) / VOXELS
+    for pid in sorted({*sum(pairs, ())} - set(parts)):
+        parts[pid] = Solid(shape.part_mesh(pid), pitch)
     worst = {"share": 0.0, "parts": None}
     for a, b in pairs:
         if a not in parts or b not in parts or not len(parts[a].points) \

@@ -280,18 +280,20 @@ def excess(fit: Placement, priors, bounds: Bounds = BOUNDS) -> float:
                             - np.log(np.maximum(fit.scale, 1e-9))).max()) for p in priors)
 
 
-def choose_fit(fits, priors, bounds: Bounds = BOUNDS):
+def choose_fit(fits, priors, bounds: Bounds = BOUNDS, fallback=None):
     """The first fit within :data:`TOLERANCE` of the bounds, else the one nearest them.
 
-    The source size is a fallback of the fits that fill the place: where each of those
-    is more than :data:`FAR` out of bounds, :class:`OutOfBounds` is raised.
+    Where every fit is more than :data:`FAR` out of bounds, :class:`OutOfBounds` is
+    raised; the ``fallback`` (the group at its source size) is only tried after them.
 
     Parameters
     ----------
     fits : list of (str, Placement)
-        Named fits, in the order they are preferred.
+        Named fits that fill the place, in the order they are preferred.
     priors : list of (3,) float
         Every part's :func:`prior_scale`.
+    fallback : (str, Placement), optional
+        A named fit tried last, when one of ``fits`` is near enough the bounds.
 
     Returns
     -------
@@ -301,11 +303,12 @@ def choose_fit(fits, priors, bounds: Bounds = BOUNDS):
     placement : Placement
     """
     measured = [(name, fit, excess(fit, priors, bounds)) for name, fit in fits]
-    fitting = [m for m in measured if m[0] != "source size"]
-    if fitting and min(m[2] for m in fitting) > FAR:
-        name, _, out = min(fitting, key=lambda m: m[2])
+    if measured and min(m[2] for m in measured) > FAR:
+        name, _, out = min(measured, key=lambda m: m[2])
         raise OutOfBounds(f"placement out of bounds: its nearest fit ({name}) would scale it "
                           f"{np.exp(out):.1f} times past the bounds")
+    if fallback is not None:
+        measured.append((*fallback, excess(fallback[1], priors, bounds)))
     chosen = next((m for m in measured if m[2] <= TOLERANCE), None) or \
         min(measured, key=lambda m: m[2])
     name, fit, out = chosen
