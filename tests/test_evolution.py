@@ -53,13 +53,25 @@ def test_pool_is_small_whole_symmetry_groups_and_never_the_whole_shape(populatio
 def test_unconstrained_plan_tries_moves_until_the_budget_is_composed_in_one_piece(population):
     data, shapes = X.plan(population, 1, [], 40, 0, 14, params=PARAMS)
     assert data["moves"] > 40 and 40 <= data["drawn"] <= X.TRIES * 40
-    assert len(shapes) == 40  # the budget is met, with the tries it took
+    # the budget is met, or every try was spent (these four parents give many clones)
+    assert len(shapes) == 40 or data["drawn"] == X.TRIES * 40
+    assert len(shapes) >= 25
     assert data["drawn"] == len(data["candidates"])
     reasons = [c["reason"] for c in data["candidates"] if c["status"] == "dropped"]
     assert any(r.startswith("disconnected") for r in reasons)
-    for sid, shape in shapes.items():  # what is composed is in one piece and no clone
+    assert any("composed before it" in r for r in reasons)
+    from fame.evolution import clones
+
+    before = {}  # target -> the composed candidates on it so far
+    for c in data["candidates"]:  # in one piece, no clone of a parent or of another
+        if c["status"] != "composed":
+            continue
+        shape = shapes[c["id"]]
         assert X.pieces(shape, PARAMS) == 1
-        assert X.clone_of(shape, population, {}) is None
+        points = clones.dense_points(shape)
+        mine = before.setdefault(c["target"], {})
+        assert X.clone_of(points, shape.lineage["parents"], population, {}, mine) is None
+        mine[c["id"]] = points
     ids = [c["id"] for c in data["candidates"]]
     tag = data["tag"]
     assert len(tag) == 6 and data["digest"].startswith(tag)
@@ -206,7 +218,7 @@ def test_constrained_plan_adds_missing_labels_to_every_offspring(population):
     required = ["grasping", "placement"]
     assert not set(required) <= labels_of(population["chair_0000"].shape)
     data, shapes = X.plan(population, 1, required, 48, 0, 14, params=PARAMS)
-    assert len(shapes) >= 20
+    assert len(shapes) >= 15
     from_chair = [s for s in shapes.values() if s.lineage["parents"][0] == "chair_0000"]
     assert from_chair
     for shape in shapes.values():

@@ -46,6 +46,7 @@ def test_library_seats_and_beds_have_their_room(kind):
         measured = R.rooms(shape)
         assert measured, f"{kind} {index} has a seat or a bed"
         assert not any(r["blocked"] for r in measured), (kind, index, measured)
+        assert all(b["serves"] is not None for b in R.backs(shape)), (kind, index)
 
 
 def test_a_board_over_a_seat_blocks_its_room_and_scores_0_as_a_chair(trained):
@@ -118,6 +119,38 @@ def test_a_mattress_under_a_shelf_has_no_room():
     shelf = box([lo[0], lo[1], hi[2] + 0.3], [hi[0], hi[1], hi[2] + 0.32])
     covered, _ = with_part(bed, shelf)
     assert [r["blocked"] for r in R.rooms(covered) if r["part"] == mattress.id] == [True]
+
+
+def test_a_back_stowed_under_the_seat_serves_no_one_and_no_chair_is_scored_with_it(trained):
+    chair = simple_chair("c")
+    assert R.backs(chair) == [{"part": 1, "serves": 0, "rise": 0.44}]
+    stowed = simple_chair("s", back_label="support")  # its own back does not lean
+    board = box([-0.15, 0.1, 0.1], [0.15, 0.12, 0.42])  # a back under the seat, among the legs
+    stowed, new = with_part(stowed, board, "back", "leaning")
+    (measured,) = R.backs(stowed)
+    assert measured["part"] == new and measured["serves"] is None and measured["rise"] < 0
+    models = {"chair": trained["models"]["chair"]}
+    result, ps = M.match_shape(stowed, ShapeProperties.of_shape(stowed),
+                               relation_graph(contacts(stowed, PARAMS)), models, "combinatorial")
+    artefact = M.scores_artefact(ps, result)
+    assert artefact["backs"] == [measured]
+    chair_best = artefact["categories"]["chair"]
+    assert new not in chair_best["best_parts"] or chair_best["score"] == 0.0
+
+
+def test_a_seat_out_of_reach_has_no_room():
+    chair = simple_chair("c")
+    lift = 0.8  # the chair stood on a pedestal: its seat top 1.26 m up
+    parts = list(chair.parts) + [Part(9, "pedestal", "support", None,
+                                      {"source": {"shape": "other", "part": 0,
+                                                  "symmetry": None}})]
+    meshes = [chair.part_mesh(p.id).apply_translation([0, 0, lift]) for p in chair.parts]
+    meshes.append(box([-0.25, -0.25, 0], [0.25, 0.25, lift]))
+    raised = Shape.from_part_meshes("raised", ["chair"], parts, meshes)
+    (measured,) = R.rooms(raised)
+    assert measured["height"] == pytest.approx(1.26) and measured["high"]
+    assert measured["blocked"] and measured["fill"] == 0.0  # free above, yet out of reach
+    assert not R.rooms(chair)[0]["high"] and R.rooms(chair)[0]["height"] == pytest.approx(0.46)
 
 
 def test_the_room_is_at_human_size_in_the_shapes_units():

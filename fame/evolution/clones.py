@@ -37,6 +37,13 @@ class Dense(np.ndarray):
             self._tree = cKDTree(np.asarray(self))
         return self._tree
 
+    @property
+    def centre(self) -> np.ndarray:
+        """The sample's mean point, the centre of its surface (kept once computed)."""
+        if getattr(self, "_centre", None) is None:
+            self._centre = np.asarray(self).mean(axis=0)
+        return self._centre
+
 
 def dense_points(shape, seed: int = 0) -> Dense:
     """:data:`DENSE` area-uniform points on a shape's surface (seeded)."""
@@ -62,20 +69,30 @@ def chamfer(a, b, diagonal: float, queries: int = QUERIES) -> float:
     return float((d_ab + d_ba) / 2 / diagonal)
 
 
-#: Points of the first look of :func:`find_clone`, and how far past the threshold it
-#: must measure to settle that two shapes are no clones without the full measure.
-SCREEN, SCREEN_MARGIN = 256, 2.0
+#: Surfaces whose centres lie farther apart than this many times the threshold (of the
+#: box diagonal) are no clones, unmeasured: over every pair of the default run's first
+#: plan and its parents whose Chamfer distance is under 3%, the centres lay at most 6
+#: times that distance apart.
+CENTRES = 10.0
+#: The looks of :func:`find_clone` before the full measure: points measured, and how far
+#: past the threshold a pair must measure to be settled as no clones (a mean of n points
+#: varies by about 1/sqrt(n) of a few times itself: each margin is several of those).
+SCREENS = ((256, 2.0), (768, 1.3))
 
 
 def find_clone(points, others: dict):
     """``(id, distance)`` of the nearest of ``others`` that ``points`` is a clone of, else
-    ``(None, inf)``. A first look on :data:`SCREEN` points settles the pairs that measure
-    more than :data:`SCREEN_MARGIN` times the threshold (their mean distances are far
-    past it); the others get the full :func:`chamfer`."""
+    ``(None, inf)``. First looks on fewer points (:data:`SCREENS`) settle the pairs that
+    measure far past the threshold; the others get the full :func:`chamfer`. Pairs of
+    :class:`Dense` samples whose centres lie over :data:`CENTRES` thresholds apart are
+    settled first."""
     diag = diagonal(points)
     best = (None, float("inf"))
     for sid, pts in others.items():
-        if chamfer(points, pts, diag, SCREEN) > SCREEN_MARGIN * THRESHOLD:
+        if isinstance(points, Dense) and isinstance(pts, Dense) and \
+                np.linalg.norm(points.centre - pts.centre) > CENTRES * THRESHOLD * diag:
+            continue
+        if any(chamfer(points, pts, diag, n) > margin * THRESHOLD for n, margin in SCREENS):
             continue
         d = chamfer(points, pts, diag)
         if d < THRESHOLD and (d, sid or "") < (best[1], best[0] or ""):

@@ -28,9 +28,10 @@ The *moves* (first steps) of all pairs are listed in a fixed order and
 drawn with the seed, one after the other. Each drawn move is composed at once,
 so the plan records the resolved steps (every later step, every fallback) that
 the offspring jobs replay exactly, and each candidate's status: ``composed``,
-or dropped with its reason. A candidate that is a clone of one of its parents
-(:mod:`fame.evolution.clones`) or whose relation graph falls into pieces is
-dropped here (``clone``, ``disconnected``: the offspring job's own test), and moves are
+or dropped with its reason. A candidate that is a clone of one of its parents or of
+a candidate composed before it on the same target (:mod:`fame.evolution.clones`),
+or whose relation graph falls into pieces, is dropped here (``clone``,
+``disconnected``: the offspring job's own test), and moves are
 drawn until ``budget`` candidates are composed, or :data:`TRIES` times
 ``budget`` moves are tried.
 """
@@ -387,27 +388,32 @@ def _add_label(builder, label, partner, pool, population, rng) -> None:
 
 # ------------------------------------------------------------------ the plan
 #: Moves tried per candidate of the budget, at most: a move whose offspring is a clone of
-#: a parent or falls into pieces is recorded as dropped and the next drawn move is tried.
+#: a parent or of an earlier candidate, or falls into pieces, is recorded as dropped and the next drawn move is tried.
 TRIES = 4
 
 
-def clone_of(shape, population: dict, parent_points: dict):
-    """``clone of PARENT: ...`` where a composed shape's surface lies within
-    :data:`fame.evolution.clones.THRESHOLD` of one of its parents', else ``None``
+def clone_of(points, parents, population: dict, parent_points: dict, composed: dict):
+    """``clone of ID: ...`` where a composed shape's surface (its
+    :func:`~fame.evolution.clones.dense_points`) lies within
+    :data:`fame.evolution.clones.THRESHOLD` of one of its ``parents``' or of a candidate
+    composed before it in this plan (``composed``: id -> points, those of the same
+    target: a cheap first cull, as the generation sets aside any clone of a better-ranked
+    offspring, :func:`fame.evolution.generation.generation_clones`), else ``None``
     (``parent_points`` caches the parents' dense samples)."""
     from . import clones
 
     near = {}
-    for pid in shape.lineage["parents"]:
+    for pid in parents:
         if pid in population:
             if pid not in parent_points:
                 parent_points[pid] = clones.dense_points(population[pid].shape)
             near[pid] = parent_points[pid]
-    other, distance = clones.find_clone(clones.dense_points(shape), near)
-    if other is None:
-        return None
-    return (f"clone of {other}: its surface lies {distance:.2%} of its box diagonal from "
-            f"its parent's (Chamfer; under {clones.THRESHOLD:.1%} is a clone)")
+    for what, others in (("its parent's", near), ("a candidate's composed before it", composed)):
+        other, distance = clones.find_clone(points, others)
+        if other is not None:
+            return (f"clone of {other}: its surface lies {distance:.2%} of its box diagonal "
+                    f"from {what} (Chamfer; under {clones.THRESHOLD:.1%} is a clone)")
+    return None
 
 
 def plan(population: dict, generation: int, required, budget: int, seed: int,
@@ -455,6 +461,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         Candidate id -> composed :class:`fame.shape.Shape` of the kept ones.
     """
     from ..functionality.matching import shape_units
+    from . import clones
 
     required = sorted(set(required))
     bounds = bounds or placement.BOUNDS
@@ -469,7 +476,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     all_moves = [] if absent or len(population) < 2 else moves(population, required, deletions)
     drawn = draw(all_moves, TRIES * budget, seed, generation)
     seen = {signature(m.shape): sid for sid, m in population.items()}
-    candidates, shapes, parent_points = [], {}, {}
+    candidates, shapes, parent_points, composed = [], {}, {}, {}
     if params is None:
         from ..preprocess import PreprocessParams
 
@@ -496,7 +503,9 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
             missing = sorted(set(required) - labels_of(shape))
             if missing:
                 raise Dropped(f"missing labels {missing}")
-            twin = clone_of(shape, population, parent_points)
+            points = clones.dense_points(shape)
+            twin = clone_of(points, shape.lineage["parents"], population, parent_points,
+                            composed.get(move["target"], {}))
             if twin:
                 raise Dropped(twin)
             count = pieces(shape, params)
@@ -507,6 +516,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
             candidates.append(entry)
             continue
         seen[sig] = cid
+        composed.setdefault(move["target"], {})[cid] = points
         entry.update(status="composed", reason=None, steps=shape.lineage["steps"],
                      parents=shape.lineage["parents"], units=units,
                      labels=sorted(labels_of(shape)), signature=sig)

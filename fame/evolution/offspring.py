@@ -94,6 +94,25 @@ def paths(gen_dir, sid: str, valid: bool = True) -> dict:
     return out
 
 
+def room_reason(room: list, leaning: list):
+    """Why a person finds no room on a shape (``room blocked: ...``), or ``None``.
+
+    ``room`` and ``leaning`` are its :func:`fame.functionality.room.rooms` and
+    :func:`~fame.functionality.room.backs`."""
+    for r in room:
+        if r["high"]:
+            return (f"room blocked: the top of part {r['part']} ({r['label']}) is "
+                    f"{r['height']:.2f} m above the floor, out of a person's reach")
+        if r["blocked"]:
+            return (f"room blocked: {r['fill']:.0%} of the room above part {r['part']} "
+                    f"({r['label']}) is covered by part(s) {r['blocked_by']}")
+    for b in leaning:
+        if b["serves"] is None:
+            rise = "" if b["rise"] is None else f" (it rises {b['rise']:.2f} m over the highest)"
+            return f"room blocked: back part {b['part']} rises over no seat beside it{rise}"
+    return None
+
+
 def process(entry: dict, population: dict, models: dict, params, search: SearchSettings,
             gen_dir, generation: int, key: str, times=None, checks=None) -> dict:
     """Make, check, score and describe one candidate; write its artefacts and record.
@@ -125,7 +144,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     from ..contacts import relation_graph
     from ..functionality.matching import match_shape, scores_artefact, shape_units
     from ..functionality.properties import ShapeProperties
-    from ..functionality.room import rooms
+    from ..functionality.room import backs, rooms
     from ..lfd import descriptor, save_descriptor
     from ..preprocess import contacts, groups, sample
     from ..sampling import save_points
@@ -153,12 +172,9 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         small, big = worst["parts"]
         reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
                   f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
-    room = rooms(shape, solids)
-    blocked = [r for r in room if r["blocked"]]
-    if reason is None and blocked:
-        r = blocked[0]
-        reason = (f"room blocked: {r['fill']:.0%} of the room above part {r['part']} "
-                  f"({r['label']}) is covered by part(s) {r['blocked_by']}")
+    room, leaning = rooms(shape, solids), backs(shape)
+    if reason is None:
+        reason = room_reason(room, leaning)
     where = paths(gen_dir, shape.id, reason is None)
     save_shape(shape, where["shape"])
     save_points(cloud, where["points"])
@@ -168,7 +184,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
     lap("preprocess")
     record = {"format": FORMAT, "id": shape.id, "generation": generation, "key": key,
               "status": "offspring" if reason is None else "dropped", "reason": reason,
-              "validity": validity, "overlap": worst, "rooms": room, "labels": sorted(labels_of(shape)),
+              "validity": validity, "overlap": worst, "rooms": room, "backs": leaning, "labels": sorted(labels_of(shape)),
               "parents": shape.lineage["parents"], "operation": shape.lineage["operation"],
               "signature": signature(shape), "units": len(shape_units(shape)),
               "parts": len(shape.parts)}

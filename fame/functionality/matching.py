@@ -154,10 +154,9 @@ class PartialShapes:
         self.full = self.validity.full
         self._raw, self._valid, self._features, self._space, self._banks = {}, {}, {}, {}, {}
         self._fields, self._whole_fields = (None, None, {}), {}
-        self._rooms, self.rooms, self._loads = None, [], {}
+        self._rooms, self.rooms, self.backs, self._loads = None, [], [], {}
         if rooms is not None:
-            self.rooms = list(rooms)
-            self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]])
+            self._measure_rooms(rooms)
         self.category_evaluations = 0
         self.whole = self._whole()
 
@@ -268,15 +267,24 @@ class PartialShapes:
                 not (mask & self.rooms_blocked(category))
         return self._space[key]
 
+    def _measure_rooms(self, measured=None):
+        """Measure (or take) the rooms of the seats and beds and the backs' seats."""
+        from .room import backs, rooms
+
+        self.rooms = list(rooms(self.shape) if measured is None else measured)
+        self.backs = backs(self.shape)
+        self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]]
+                                         + [b["part"] for b in self.backs if b["serves"] is None])
+
     def rooms_blocked(self, category=None) -> int:
         """Bitmask of the parts whose room is covered by other parts of the whole shape
-        (:func:`fame.functionality.room.rooms`, memoised): seats and beds, and for a
-        category of :data:`fame.functionality.room.LOADS` its load's parts."""
+        or out of reach (:func:`fame.functionality.room.rooms`, memoised): seats and
+        beds, backs that serve no seat (:func:`fame.functionality.room.backs`), and for
+        a category of :data:`fame.functionality.room.LOADS` its load's parts."""
         from .room import LOADS, rooms
 
         if self._rooms is None:
-            self.rooms = rooms(self.shape)
-            self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]])
+            self._measure_rooms()
         out = self._rooms
         for label, categories in LOADS.items():
             if category in categories:
@@ -511,7 +519,7 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
     """The per-shape score artefact (``schemas/scores.schema.json``).
 
     It says how much of the room above each seat and bed other parts cover
-    (``rooms``, at the shape's ``size``).
+    (``rooms``, at the shape's ``size``) and which seat each back serves (``backs``).
 
     It holds no timing, so that the same inputs give the same bytes; the search's
     seconds are in ``result.seconds`` for logs and benchmarks.
@@ -534,7 +542,7 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
             "params": result.params, "theta": THETA, "parts": len(ps.shape.parts),
             "units": [list(u) for u in ps.units], "validity": ps.validity.report(),
             "relevant": result.relevant, "searched": result.searched, "categories": categories,
-            "rooms": ps.rooms,
+            "rooms": ps.rooms, "backs": ps.backs,
             "size": size_of(ps.shape),
             "s_p": round(result.s_p, 5), "s_m": result.s_m,
             "evaluations": result.evaluations,

@@ -12,8 +12,13 @@ however thin (backs and canopies, made to be over a seat, do not count:
 :data:`OPEN_LABELS`, :data:`OPEN_NAMES`); the room is blocked when more than
 :data:`FILL` of its columns are covered (:func:`rooms`). A cart and a basket also need the room above
 their ``storage`` parts (:data:`LOADS`): a cart inside a shelf or under a
-board holds nothing. On the library (``fame.library``, seed 1, ten shapes of
-each kind) no room is blocked.
+board holds nothing. A person also reaches the seat: a ``sitting`` part whose
+top is more than :data:`SEAT_HIGH` metres above the floor has no room either. And
+a back serves the sitter only where it rises over a seat beside it
+(:func:`backs`: at least :data:`BACK_RISE` metres over the seat's top, within
+:data:`BACK_GAP` metres of its box): a chair's back stood in a shelf's compartment
+under a stool's seat leans no one. On the library (``fame.library``, seed 1, ten
+shapes of each kind) no room is blocked and every back serves a seat.
 
 Sizes are in metres where a shape's units are known (:func:`metres_per_unit`):
 library shapes are made in metres; an import records the metres of its
@@ -48,6 +53,16 @@ OPEN_LABELS, OPEN_NAMES = ("leaning", "grasping"), ("canopy",)
 #: A load's part whose footprint's shorter side is under this share of its longer one
 #: is a wall or a rim, not a floor a load lies on.
 WALL = 0.25
+#: The highest seat top a person climbs onto, metres above the floor (the library's
+#: seats reach 0.26 to 0.79 m, bar stools about 0.85; the rest leaves room for an
+#: import's estimated size, :func:`size_of`).
+SEAT_HIGH = 1.1
+#: A back (``leaning``) serves a seat when its top is at least this many metres over the
+#: seat's top (the library's backs rise 0.08 m or more) ...
+BACK_RISE = 0.05
+#: ... and its box lies within this many metres of the seat's box, across (the
+#: library's are within 0.08 m).
+BACK_GAP = 0.15
 #: Voxels along the longest side of a shape's box (the room's columns).
 VOXELS = 64
 #: The typical sizes of the categories (metres of box diagonal).
@@ -132,9 +147,10 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
     Returns
     -------
     list of dict
-        ``part``, ``label``, ``fill`` (the share of the room's columns covered),
-        ``blocked`` (``fill > FILL``) and ``blocked_by`` (the parts that cover
-        columns, most first).
+        ``part``, ``label``, ``height`` (metres of its top above the floor),
+        ``fill`` (the share of the room's columns covered), ``high`` (a seat out
+        of reach, above :data:`SEAT_HIGH`), ``blocked`` (``fill > FILL`` or
+        ``high``) and ``blocked_by`` (the parts that cover columns, most first).
     """
     from ..solids import Solid
 
@@ -174,7 +190,47 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
                 by[pid] = int(mine.sum())
                 covered |= mine
         fill = float(covered.mean())
-        out.append({"part": part.id, "label": part.label, "fill": round(fill, 4),
-                    "blocked": fill > FILL,
+        up = (float(solids[part.id].hi[2]) - float(shape.vertices[:, 2].min())) * metres
+        high = part.label == "sitting" and up > SEAT_HIGH
+        out.append({"part": part.id, "label": part.label, "height": round(up, 3),
+                    "fill": round(fill, 4), "high": high, "blocked": fill > FILL or high,
                     "blocked_by": [p for p, _ in sorted(by.items(), key=lambda kv: -kv[1])]})
+    return out
+
+
+def backs(shape) -> list:
+    """Per back (``leaning`` part): the seat or bed it serves, if any.
+
+    A back serves a ``sitting`` or ``lying`` part when its top rises at least
+    :data:`BACK_RISE` metres over the part's top and the two boxes lie within
+    :data:`BACK_GAP` metres of each other across (in x and y).
+
+    Returns
+    -------
+    list of dict
+        ``part``, ``serves`` (the nearest such seat's part id, or ``None``) and
+        ``rise`` (metres its top rises over that seat's, or over the highest seat
+        where it serves none; ``None`` on a shape without seats).
+    """
+    present = [p for p in shape.parts if (shape.face_part == p.id).any()]
+    leaning = [p for p in present if p.label == "leaning"]
+    if not leaning:
+        return []
+    metres = metres_per_unit(shape)
+    seats = [(p.id, shape.part_mesh(p.id).bounds) for p in present if p.label in SURFACES]
+    out = []
+    for part in leaning:
+        lo, hi = shape.part_mesh(part.id).bounds
+        best, rise = None, None
+        for sid, (slo, shi) in seats:
+            up = float(hi[2] - shi[2]) * metres
+            gap = np.maximum(0.0, np.maximum(slo[:2] - hi[:2], lo[:2] - shi[:2]))
+            gap = float(np.linalg.norm(gap)) * metres
+            if up >= BACK_RISE and gap <= BACK_GAP:
+                if best is None or gap < best[0]:
+                    best, rise = (gap, sid), up
+            elif best is None and (rise is None or up > rise):
+                rise = up
+        out.append({"part": part.id, "serves": best[1] if best else None,
+                    "rise": None if rise is None else round(rise, 3)})
     return out
