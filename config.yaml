@@ -59,6 +59,6 @@ evolution:
   crossovers: 64
   keep: 4
   shard_size: 16
-  method: reverse-beam
+  method: combinatorial
   max_units: 12
   seed: 0

@@ -246,7 +246,8 @@ def cmd_eval(args):
     from . import evaluate
 
     result = evaluate.run(args.what, args.data, args.models, args.out, count=args.count,
-                          seed=args.seed, fit=args.fit)
+                          seed=args.seed, fit=args.fit, folds=args.folds,
+                          results=args.results, per_category=args.per_category)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -574,11 +575,20 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
-    s.add_argument("what", choices=["contacts", "models", "upright", "clones"],
+    s.add_argument("what", choices=["contacts", "models", "upright", "clones", "real"],
                    help="upright: accuracy of the up-axis detector on held-out library shapes "
                         "and the IKEA models; clones: the clone threshold against library "
-                        "shapes")
-    s.add_argument("--data", default=None, help="folder of real models (default: the IKEA data)")
+                        "shapes; real: grouped cross-validation of the category models on "
+                        "the real data sets, learning from the library and the other folds")
+    s.add_argument("--data", default=None,
+                   help="folder of real models (default: the IKEA data; for `real`: the "
+                        "folder holding the real data sets)")
+    s.add_argument("--folds", type=int, default=5, help="real: number of grouped folds")
+    s.add_argument("--results", default="results",
+                   help="real: a finished run's results (library training shapes, models)")
+    s.add_argument("--per-category", type=int, default=None,
+                   help="real: most real training shapes per category in a fold "
+                        "(default 30; 0 learns from the library alone)")
     s.add_argument("--models", default=None, help="folder of CATEGORY.npz (for `models`)")
     s.add_argument("--out", default=None, help="folder for the evaluation's PNGs")
     s.add_argument("--fit", action="store_true",

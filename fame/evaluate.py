@@ -249,12 +249,26 @@ def fit_upright(count=None, log=None) -> dict:
             "seconds": round(time.perf_counter() - start, 1)}
 
 
-def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=False) -> dict:
-    """Run the evaluation ``what`` (``contacts``, ``models``, ``upright`` or ``clones``)."""
+def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=False,
+        folds=5, results="results", per_category=None) -> dict:
+    """Run the evaluation ``what`` (``contacts``, ``models``, ``upright``, ``clones`` or
+    ``real``)."""
     import sys
 
     def log(line):
         print(line, file=sys.stderr)
+
+    if what == "real":
+        from .functionality.realcv import REAL_PER_CATEGORY, cross_validate, plot_confusion
+
+        result = cross_validate(results, folds, root=data, log=log,
+                                per_category=REAL_PER_CATEGORY if per_category is None
+                                else per_category)
+        if out is not None:
+            from pathlib import Path
+
+            plot_confusion(result["confusion"], Path(out) / "real_confusion.png")
+        return result
 
     if what == "clones":
         from .evolution.clones import calibrate

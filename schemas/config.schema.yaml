@@ -273,12 +273,14 @@ properties:
       method:
         type: string
         enum: [combinatorial, reverse-beam, forward-beam, simplified, exact, exact-categories]
-        default: reverse-beam
+        default: combinatorial
         description: >-
-          The partial-matching search that scores every offspring. Reverse beam (w = 2) by
-          default: on the default run's offspring it takes a median 0.87 s (slowest 3.6 s), the
-          exact search 2.29 s (slowest 44 s), and it finds their s_m on 94% of them (README,
-          "Evolution", fame bench evolved-searches).
+          The partial-matching search that scores every offspring. The combinatorial search by
+          default (every connected, stable subset; shapes of more than 12 units, which it
+          refuses, are scored by the exact search, which finds the same s_p and s_m): the
+          reverse beam (w = 2) is about twice as fast but finds an s_p within 0.02 of the
+          combinatorial's on only 81% of the default run's offspring (README, "Evolution",
+          fame bench evolved-searches).
       width:
         type: integer
         minimum: 1

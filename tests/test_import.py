@@ -473,3 +473,53 @@ def test_ikea_real_data(tmp_path):
         v = all_vertices(shape)
         assert np.isclose(np.linalg.norm(v.max(0) - v.min(0)), 1.0)
         assert np.isclose(v[:, 2].min(), 0.0, atol=1e-12)
+
+
+# --------------------------------------------------------------------------- truth.json
+
+
+def write_truth(root: Path, entries: dict) -> None:
+    (root / "truth.json").write_text(json.dumps(entries))
+
+
+def test_a_data_sets_truth_file_gives_the_parts_their_words_and_labels(tmp_path):
+    model = write_folder(tmp_path / "set" / "chair_a", chair_meshes(), chair_manifest())
+    write_truth(tmp_path / "set", {
+        "chair_a/part_00.obj": {"word": "seat", "label": "sitting"},
+        "chair_a/part_01.obj": {"word": "leg", "label": "support"},
+        "chair_a/part_02.obj": {"word": "leg", "label": "support"},
+        "other/part_00.obj": {"word": "back", "label": "leaning"}})
+    shape = load_shape(import_shape(model, tmp_path / "out"))
+    assert [(p.name, p.label) for p in shape.parts] == [
+        ("seat", "sitting"), ("leg", "support"), ("leg", "support")]
+    assert shape.meta["source"]["labels"] == "truth.json"
+    # a model the truth file does not name keeps predicted (None) labels
+    other = write_folder(tmp_path / "set" / "chair_b", chair_meshes(), chair_manifest())
+    shape = load_shape(import_shape(other, tmp_path / "out"))
+    assert all(p.label is None for p in shape.parts) and "labels" not in shape.meta["source"]
+
+
+def test_a_truth_file_that_leaves_parts_out_is_one_error_and_writes_nothing(tmp_path):
+    model = write_folder(tmp_path / "set" / "chair_a", chair_meshes(), chair_manifest())
+    write_truth(tmp_path / "set", {"chair_a/part_00.obj": {"word": "seat", "label": "sitting"}})
+    with pytest.raises(FameError) as err:
+        import_shape(model, tmp_path / "out")
+    assert "truth.json" in str(err.value) and "part_01.obj" in str(err.value)
+    assert not (tmp_path / "out").exists()
+    write_truth(tmp_path / "set", {"chair_a/part_00.obj": ["seat"]})
+    with pytest.raises(FameError, match="word"):
+        import_shape(model, tmp_path / "out")
+
+
+@pytest.mark.skipif(not (realdata_ikea().parent / "coseg_chairs").is_dir(),
+                    reason="COSEG real data absent")
+def test_the_coseg_chairs_import_with_their_truth_labels(tmp_path):
+    root = realdata_ikea().parent / "coseg_chairs"
+    truth = json.loads((root / "truth.json").read_text())
+    models = sorted(p for p in root.iterdir() if (p / "manifest.json").exists())[:12]
+    for model in models:
+        shape = load_shape(import_shape(model, tmp_path))
+        assert shape.categories == ["chair"]
+        for p in shape.parts:
+            entry = truth[f"{model.name}/{p.meta['source_file']}"]
+            assert (p.name, p.label) == (entry["word"], entry["label"])

@@ -42,11 +42,24 @@ FORMAT = "fame-offspring-record/3"
 
 @dataclass(frozen=True)
 class SearchSettings:
-    """How offspring are scored (config ``evolution.method``, ``width``, ``start_parts``)."""
+    """How offspring are scored (config ``evolution.method``, ``width``, ``start_parts``).
 
-    method: str = "reverse-beam"
+    The combinatorial search (the default) refuses shapes of more than
+    :data:`~fame.functionality.search_space.COMBINATORIAL_MAX_UNITS` units; those are
+    scored by the exact search, which finds the same s_p and s_m (:meth:`method_for`).
+    """
+
+    method: str = "combinatorial"
     width: int = 2
     start_parts: int = 3
+
+    def method_for(self, units: int) -> str:
+        """The search that scores a shape of ``units`` units."""
+        from ..functionality.search_space import COMBINATORIAL_MAX_UNITS
+
+        if self.method == "combinatorial" and units > COMBINATORIAL_MAX_UNITS:
+            return "exact"
+        return self.method
 
 
 @dataclass(frozen=True)
@@ -142,7 +155,8 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         clock[0] = now
 
     from ..contacts import relation_graph
-    from ..functionality.matching import match_shape, scores_artefact, shape_units
+    from ..functionality.matching import (match_shape, scores_artefact, searched_categories,
+                                          shape_units)
     from ..functionality.properties import ShapeProperties
     from ..functionality.room import backs, rooms
     from ..lfd import descriptor, save_descriptor
@@ -190,14 +204,18 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
               "parts": len(shape.parts)}
     if reason is None:
         props = ShapeProperties.from_cloud(cloud)
-        result, ps = match_shape(shape, props, graph, models, search.method, search.width,
-                                 search.start_parts, rooms=room)
+        method = search.method_for(record["units"])
+        # s_p and s_m are over the parents' categories: every search looks at those alone
+        # (the combinatorial one would otherwise search every category)
+        result, ps = match_shape(shape, props, graph, models, method, search.width,
+                                 search.start_parts, searched_categories(shape, models),
+                                 rooms=room)
         write_json(where["scores"], scores_artefact(ps, result))
         lap("match")
         save_descriptor(descriptor(shape), where["lfd"])
         lap("lfd")
         relevant = result.relevant or list(result.scores)
-        record.update(s_p=round(result.s_p, 5), s_m=result.s_m, method=search.method,
+        record.update(s_p=round(result.s_p, 5), s_m=result.s_m, method=method,
                       category=max(relevant, key=lambda c: (result.scores[c], c)))
     write_json(where["record"], record)
     return record

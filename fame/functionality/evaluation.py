@@ -481,8 +481,9 @@ def ikea(models, data=None) -> dict:
             "ikea_per_category": table, "ikea": rows}
 
 
-def plot_confusion(confusion, png) -> None:
-    """Draw the held-out confusion matrix."""
+def plot_confusion(confusion, png, title="held-out procedural shapes") -> None:
+    """Draw a confusion matrix, ``{true: {predicted: count}}``: a row per true category,
+    a column per category predicted (the rows' first)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -491,19 +492,20 @@ def plot_confusion(confusion, png) -> None:
     from ..atomic import atomic_path
 
     cats = list(confusion)
-    mat = np.array([[confusion[c][d] for d in cats] for c in cats], float)
-    fig, ax = plt.subplots(figsize=(8, 7))
+    cols = cats + sorted({d for row in confusion.values() for d in row} - set(cats))
+    mat = np.array([[confusion[c].get(d, 0) for d in cols] for c in cats], float)
+    fig, ax = plt.subplots(figsize=(8, 1.5 + 0.4 * len(cats)) if len(cats) < 10 else (8, 7))
     ax.imshow(mat / np.maximum(mat.sum(1, keepdims=True), 1), cmap="Blues", vmin=0, vmax=1)
-    ax.set_xticks(range(len(cats)), cats, rotation=60, ha="right")
+    ax.set_xticks(range(len(cols)), cols, rotation=60, ha="right")
     ax.set_yticks(range(len(cats)), cats)
     for i in range(len(cats)):
-        for j in range(len(cats)):
+        for j in range(len(cols)):
             if mat[i, j]:
                 ax.text(j, i, int(mat[i, j]), ha="center", va="center", fontsize=8,
                         color="white" if mat[i, j] > mat[i].sum() / 2 else "black")
     ax.set_xlabel("predicted (highest recognition score)")
     ax.set_ylabel("true category")
-    ax.set_title("held-out procedural shapes")
+    ax.set_title(title)
     fig.tight_layout()
     with atomic_path(png) as tmp:
         fig.savefig(tmp, format="png", dpi=110)

@@ -31,7 +31,10 @@ documented in its module:
   axis, where it came from and, for a detection, its confidence);
 * :mod:`.vocabulary`: part names (``data/part_words.yaml``, else ``part``) and
   the category (``category`` argument, else the manifest's word mapped with
-  ``data/category_map.yaml``); labels are ``None``;
+  ``data/category_map.yaml``); labels are ``None``, unless
+* :mod:`.truth`: the folder that holds a model folder has a ``truth.json``
+  naming its parts (as the COSEG chairs do): then every part takes its word as
+  its name and its functionality label (``meta.source.labels``: ``truth.json``);
 * :mod:`.symmetry`: parts that are symmetric copies share a symmetry group
   ``"sym0"``, ``"sym1"``, ...
 
@@ -58,6 +61,7 @@ from .parts import SourcePart, prepare_part
 from .sources import (MANIFEST, MESH_SUFFIXES, is_model_tree, model_folders, read_part_folder,
                       shape_id_for)
 from .symmetry import SYMMETRY_TOLERANCE, symmetry_groups
+from .truth import TRUTH, model_truth
 from .upright import AUTO, KEEP_BELOW, choose_up_axis, detect_up
 from .vocabulary import (DATA_DIR, load_category_map, load_part_words, map_category, part_name,
                          resolve_category)
@@ -68,6 +72,7 @@ __all__ = [
     "choose_up_axis", "detect_up", "import_shape", "import_tree", "is_model_tree",
     "load_category_map", "load_part_words", "map_category", "parse_up_axis", "part_name",
     "prepare_part", "read_source", "resolve_category", "shape_id_for", "symmetry_groups",
+    "TRUTH",
 ]
 
 
@@ -109,6 +114,7 @@ def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None
     src = Path(src)
     sid = shape_id_for(src, shape_id)
     parts, source, manifest = read_source(src, labels_file)
+    truth = model_truth(src, [p.source_file for p in parts]) if src.is_dir() else None
     if up_axis is not None and str(up_axis).strip().lower() != AUTO:
         parse_up_axis(up_axis)  # a bad argument fails before the parts are cleaned
     meshes = [prepare_part(p) for p in parts]
@@ -117,8 +123,10 @@ def import_shape(src, out_dir, *, shape_id=None, category=None, labels_file=None
     normalisation.update(up)
     word = manifest.get("category")
     categories = resolve_category(category) if category is not None else map_category(word)
-    shape = build_shape(sid, categories, parts, meshes)
+    shape = build_shape(sid, categories, parts, meshes, truth[0] if truth else None)
     source.update({"path": src.name, "category_word": word})
+    if truth:
+        source["labels"] = TRUTH
     if manifest.get("name") is not None:
         source["name"] = manifest["name"]
     shape.meta = {"source": source, "normalisation": normalisation}
@@ -210,7 +218,8 @@ def _import_all(sources, out_dir, kw):
     return written, errors
 
 
-def build_shape(shape_id: str, categories: list, parts: list, meshes: list) -> Shape:
+def build_shape(shape_id: str, categories: list, parts: list, meshes: list,
+                truth=None) -> Shape:
     """Assemble the :class:`Shape` from cleaned, normalised part meshes.
 
     Parameters
@@ -221,11 +230,18 @@ def build_shape(shape_id: str, categories: list, parts: list, meshes: list) -> S
         Source descriptions, one per mesh.
     meshes : list of trimesh.Trimesh
         Normalised part meshes.
+    truth : list of dict, optional
+        Per part its ``word`` and ``label`` (:func:`fame.importer.truth.model_truth`):
+        the part's name is the word's (through the part words) and its label the
+        given one.
     """
     category = categories[0] if categories else None
     symmetry = symmetry_groups(meshes)
-    shape_parts = [Part(i, part_name(p.words, category), None, symmetry[i],
+    if truth is None:
+        truth = [{"word": None, "label": None}] * len(parts)
+    shape_parts = [Part(i, part_name([t["word"]] if t["word"] else p.words, category),
+                        t["label"], symmetry[i],
                         {"source_file": p.source_file, "source_words": list(p.words),
                          "source_group": p.group})
-                   for i, p in enumerate(parts)]
+                   for i, (p, t) in enumerate(zip(parts, truth, strict=True))]
     return Shape.from_part_meshes(shape_id, categories, shape_parts, meshes)

@@ -1,0 +1,402 @@
+"""Grouped cross-validation of the category models on real furniture (``fame eval real``).
+
+The real data sets beside the project (:data:`fame.datasets.REAL_SETS`) are
+imported through the normal importer (:func:`import_real`): categories mapped
+with ``data/category_map.yaml``, the manifests' up axes, the COSEG chairs'
+part labels from their ``truth.json``. A model whose category word is not
+mapped (``misc``), or that fails to import, is skipped and counted.
+
+The real models are dealt into folds by group (:func:`fame.datasets.product_of`:
+an IKEA product across both IKEA sets, a COSEG chair alone;
+:func:`fame.datasets.grouped_folds`). For each fold the category models are
+learned from the library's training shapes (``results/library``, seed 0) and
+the real models of the other folds (:func:`real_examples`: their simulated
+scenes on their parts, as for library shapes; an IKEA model's labels are
+predicted by the library-only model of its category, a COSEG chair's are its
+truth), at most :data:`REAL_PER_CATEGORY` real shapes of a category (drawn with
+the seed); then every real model of the fold is scored (:func:`score_real`).
+Nothing about a model of the fold is seen before it is scored.
+"""
+
+from __future__ import annotations
+
+import pickle
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import FameError
+
+#: Most real training shapes per category in a fold: as many as the library's training
+#: shapes of a kind (30), so that its procedural variety is not outweighed (fixed
+#: before any fold was scored).
+REAL_PER_CATEGORY = 30
+
+
+@dataclass
+class RealModel:
+    """One imported real model.
+
+    Attributes
+    ----------
+    source : str
+        Its data set (a name of :data:`fame.datasets.REAL_SETS`).
+    name : str
+        Its folder's name.
+    group : str
+        Its cross-validation group (:func:`fame.datasets.product_of`).
+    category : str
+        Its mapped FAME category.
+    path : pathlib.Path
+        The imported ``ID.json``.
+    truth : bool
+        Whether its part labels came from a ``truth.json``.
+    folder : pathlib.Path
+        The source model folder.
+    """
+
+    source: str
+    name: str
+    group: str
+    category: str
+    path: Path
+    truth: bool
+    folder: Path
+
+
+def import_real(sets, work, root=None, log=None):
+    """Import every model of the real data sets into ``work/SET/``.
+
+    Returns
+    -------
+    models : list of RealModel
+    skipped : list of dict
+        ``source``, ``model`` and ``why`` per model not imported or without a
+        mapped category.
+    """
+    from ..datasets import product_of, real_set_models
+    from ..importer import import_shape
+    from ..shape import load_shape
+    from ..vocab import CATEGORIES
+
+    models, skipped = [], []
+    for source in sets:
+        folders = real_set_models(source, root)
+        for folder in folders:
+            try:
+                path = import_shape(folder, Path(work) / source)
+            except FameError as exc:
+                skipped.append({"source": source, "model": folder.name, "why": str(exc)})
+                continue
+            shape = load_shape(path)
+            known = [c for c in shape.categories if c in CATEGORIES]
+            if not known:
+                word = shape.meta["source"].get("category_word")
+                skipped.append({"source": source, "model": folder.name,
+                                "why": f"category word {word!r} is not mapped "
+                                       "(data/category_map.yaml)"})
+                continue
+            models.append(RealModel(source, folder.name, product_of(folder), known[0], path,
+                                    shape.meta["source"].get("labels") == "truth.json",
+                                    folder))
+        if log:
+            log(f"{source}: {sum(m.source == source for m in models)} of {len(folders)} "
+                "models imported with a category")
+    return models, skipped
+
+
+def upright_features(folder):
+    """A real model's upright candidate features: of its meshes as stored, and turned
+    to +Z up by its manifest's up axis (the truth).
+
+    Returns
+    -------
+    stored : numpy.ndarray
+        ``(6, k)`` features of the candidates of the meshes as stored.
+    truth : int
+        Index of the manifest's up axis in :data:`fame.importer.upright.CANDIDATES`.
+    upright : numpy.ndarray
+        ``(6, k)`` features of the meshes turned to +Z up (the true up is row 0).
+    """
+    from ..evaluate import _to_z_up
+    from ..importer import parse_up_axis, prepare_part, read_source
+    from ..importer.normalise import UP_ROTATIONS
+    from ..importer.upright import CANDIDATES, feature_matrix
+
+    parts, _, manifest = read_source(folder)
+    meshes = [prepare_part(p) for p in parts]
+    axis = parse_up_axis(manifest.get("up_axis", "z"))
+    upright = meshes if axis == "z" else _to_z_up(meshes, UP_ROTATIONS[axis])
+    return (feature_matrix(meshes, folder), CANDIDATES.index(axis),
+            feature_matrix(upright, folder))
+
+
+def upright_fold(library, train, test) -> list:
+    """Fit the upright detector on library and real training features and measure it.
+
+    The penalty is chosen by cross-validation on the training features alone
+    (:func:`fame.importer.upright_fit.best_penalty`).
+
+    Parameters
+    ----------
+    library : numpy.ndarray
+        ``(n, 6, k)`` upright features of the library's training shapes.
+    train, test : list of tuple
+        :func:`upright_features` of the fold's real training and test models.
+
+    Returns
+    -------
+    list of dict
+        Per test model: ``as_stored`` (the stored up found), ``turned`` (the share
+        of its six turns whose up is found).
+    """
+    from ..importer.upright import candidate_scores
+    from ..importer.upright_fit import best_penalty, cross_validate, fit_model, turned_cases
+
+    features = np.concatenate([library, np.stack([u for _, _, u in train])]) if train \
+        else library
+    detector = fit_model(features, best_penalty(cross_validate(features)))
+    out = []
+    for stored, truth, upright in test:
+        found = int(np.argmax(candidate_scores(stored[None], detector)[0]))
+        cases, turns = turned_cases(upright[None])
+        hits = np.argmax(candidate_scores(cases, detector), axis=1) == turns
+        out.append({"as_stored": found == truth, "turned": round(float(hits.mean()), 4)})
+    return out
+
+
+def labelled(model: RealModel, label_models):
+    """The real model's shape with part labels: its truth, else predicted by the model
+    of its category (:func:`fame.functionality.scoring.label_parts`)."""
+    from ..shape import load_shape
+    from .properties import ShapeProperties
+    from .scoring import label_parts
+
+    shape = load_shape(model.path)
+    if not model.truth:
+        labels = label_parts(label_models[model.category], ShapeProperties.of_shape(shape),
+                             shape.parts)["labels"]
+        for p in shape.parts:
+            p.label = labels[p.id]
+    return shape
+
+
+def real_examples(models, label_models) -> list:
+    """Training examples of real models: their simulated scenes on their labelled parts."""
+    from ..preprocess import PreprocessParams, sample
+    from .scenes import simulate
+    from .train import make_example
+
+    out = []
+    for m in models:
+        shape = labelled(m, label_models)
+        cloud = sample(shape, PreprocessParams())
+        out.append(make_example(shape, cloud, simulate(shape, cloud)))
+    return out
+
+
+def library_examples(results, log=None) -> list:
+    """The library's training examples, from a finished run's ``results`` folder."""
+    from .train import load_examples
+
+    results = Path(results)
+    kinds = sorted(p.name for p in (results / "scenes").glob("*") if p.is_dir()) \
+        if (results / "scenes").is_dir() else []
+    if not kinds:
+        raise FameError("no simulated scenes of the library; run `snakemake --cores 2` first",
+                        results / "scenes")
+    return load_examples([results / "library" / k for k in kinds],
+                         [results / "preprocess" / "library" / k for k in kinds],
+                         [results / "scenes" / k for k in kinds], log)
+
+
+def capped(models, per_category: int, seed: int) -> list:
+    """At most ``per_category`` of ``models`` per category, drawn with ``seed``."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for c in sorted({m.category for m in models}):
+        mine = [m for m in models if m.category == c]
+        keep = sorted(rng.permutation(len(mine))[:per_category])
+        out.extend(mine[i] for i in keep)
+    return out
+
+
+def _train_one(examples_path, category):
+    """Worker: learn one category's model from pickled examples."""
+    from .train import train_category
+
+    with open(examples_path, "rb") as f:
+        examples = pickle.load(f)
+    return category, train_category(category, examples)
+
+
+def train_models(examples, categories, workers=2) -> dict:
+    """Learn the models of ``categories`` from ``examples`` in ``workers`` processes
+    (0: in this one)."""
+    from ..parallel import job_pool
+    from .train import train_category
+
+    if workers == 0:
+        return {c: train_category(c, examples) for c in categories}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "examples.pkl"
+        with open(path, "wb") as f:
+            pickle.dump(examples, f, protocol=pickle.HIGHEST_PROTOCOL)
+        with job_pool(workers) as pool:
+            done = [pool.submit(_train_one, str(path), c) for c in categories]
+            return dict(f.result() for f in done)
+
+
+def score_real(models, model: RealModel, accept) -> dict:
+    """One real model's recognition under ``models``, and its part labels against truth."""
+    from ..shape import load_shape
+    from .evaluation import all_scores, margin, top1
+    from .properties import ShapeProperties
+    from .scoring import label_parts
+
+    shape = load_shape(model.path)
+    props = ShapeProperties.of_shape(shape)
+    scores = all_scores(models, props)
+    best = top1(scores)
+    row = {"source": model.source, "model": model.name, "group": model.group,
+           "category": model.category, "predicted": best, "strict": best == model.category,
+           "accepted": best == model.category or best in accept.get(model.category, ()),
+           "margin": round(margin(scores, model.category), 4)}
+    if model.truth:
+        labels = label_parts(models[model.category], props, shape.parts)["labels"]
+        row["part_labels"] = [int(labels[p.id] == p.label) for p in shape.parts]
+    return row
+
+
+def summary(rows) -> dict:
+    """Strict and accepted top-1, margin median and part-label accuracy of ``rows``."""
+    if not rows:
+        return {"models": 0}
+    parts = [x for r in rows for x in r.get("part_labels", [])]
+    out = {"models": len(rows),
+           "top1_strict": round(float(np.mean([r["strict"] for r in rows])), 4),
+           "top1_accepted": round(float(np.mean([r["accepted"] for r in rows])), 4),
+           "margin_median": round(float(np.median([r["margin"] for r in rows])), 4)}
+    if all("as_stored" in r for r in rows):
+        out["upright_as_stored"] = round(float(np.mean([r["as_stored"] for r in rows])), 4)
+        out["upright_turned"] = round(float(np.mean([r["turned"] for r in rows])), 4)
+    if parts:
+        out["part_label_accuracy"] = round(float(np.mean(parts)), 4)
+        out["part_labels"] = len(parts)
+    return out
+
+
+def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
+                   per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None) -> dict:
+    """Grouped ``folds``-fold cross-validation of the category models on the real sets.
+
+    Parameters
+    ----------
+    results : path
+        A finished run's results: the library's training shapes, points and
+        scenes, and ``models/``, the library-only models that label the IKEA
+        training shapes and give the untrained baseline.
+    folds, seed : int
+        Number of folds; seed of the folds' order and of the capped draws.
+    sets : list of str, optional
+        Real data sets (default all of :data:`fame.datasets.REAL_SETS` present).
+    root : path, optional
+        The folder holding the real data sets (default
+        :func:`fame.datasets.realdata_dir`).
+    per_category : int
+        Most real training shapes per category in a fold (0: the library alone).
+    upright : bool
+        Also fit the upright detector in each fold (on the library's training
+        shapes and the fold's real training shapes) and measure it on the fold's
+        models as stored and turned (:func:`upright_fold`).
+
+    Returns
+    -------
+    dict
+        See :func:`report`.
+    """
+    from .scoring import load_models
+
+    library_models = load_models(Path(results) / "models")
+    return grouped_cv(library_examples(results, log), library_models, folds, seed, sets, root,
+                      per_category, upright, workers, log)
+
+
+def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
+               per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None) -> dict:
+    """:func:`cross_validate` from the library's training ``examples`` and its models."""
+    from ..datasets import REAL_SETS, grouped_folds, real_set_models
+    from ..importer.upright_fit import library_features
+    from .evaluation import accepted_categories
+
+    sets = [s for s in (sets or REAL_SETS) if real_set_models(s, root)]
+    if not sets:
+        raise FameError("no real data sets found (real data absent?)", root)
+    categories = sorted(library_models)
+    accept = accepted_categories()
+    with tempfile.TemporaryDirectory() as work:
+        models, skipped = import_real(sets, work, root, log)
+        models = [m for m in models if m.category in library_models]
+        fold_of = grouped_folds([m.group for m in models], folds, seed)
+        baseline = [score_real(library_models, m, accept) for m in models]
+        up = {m.name: upright_features(m.folder) for m in models} if upright else {}
+        up_library = library_features(log=log)[0] if upright else None
+        rows, plan = [], []
+        for k in range(folds):
+            train = capped([m for m, f in zip(models, fold_of) if f != k], per_category, seed)
+            test = [m for m, f in zip(models, fold_of) if f == k]
+            plan.append({"fold": k, "train": [f"{m.source}/{m.name}" for m in train],
+                         "test": [f"{m.source}/{m.name}" for m in test]})
+            trained = train_models(library + real_examples(train, library_models), categories,
+                                   workers)
+            found = upright_fold(up_library, [up[m.name] for m in train],
+                                 [up[m.name] for m in test]) if upright else [{}] * len(test)
+            for m, u in zip(test, found):
+                rows.append({**score_real(trained, m, accept), **u, "fold": k})
+            if log:
+                s = summary(rows[-len(test):]) if test else {}
+                log(f"fold {k + 1}/{folds}: {len(train)} real training shapes, {len(test)} "
+                    f"scored, top-1 strict {s.get('top1_strict')}")
+    return report(rows, baseline, skipped, plan, per_category)
+
+
+def plot_confusion(confusion, png) -> None:
+    """The cross-validated confusion matrix of the real models, as a picture."""
+    from .evaluation import plot_confusion as draw
+
+    order = sorted(confusion)
+    draw({c: confusion[c] for c in order}, png,
+         title="real models, grouped cross-validation (true category by row)")
+
+
+def report(rows, baseline, skipped, plan, per_category) -> dict:
+    """The report of :func:`cross_validate`.
+
+    Returns
+    -------
+    dict
+        ``folds`` (each fold's training and scored models, ``SET/NAME``),
+        ``per_category``, ``skipped``, :func:`summary` of all cross-validated
+        rows (``all``), of the IKEA sets together (``ikea``), per source
+        (``by_source``) and per category (``by_category``), the same of the
+        library-only models (``library_only``), ``confusion`` (true -> predicted
+        counts) and ``rows``.
+    """
+    def split(rs, key):
+        return {v: summary([r for r in rs if r[key] == v]) for v in sorted({r[key] for r in rs})}
+
+    ikea = [r for r in rows if r["source"].startswith("ikea")]
+    confusion = {}
+    for r in rows:
+        row = confusion.setdefault(r["category"], {})
+        row[r["predicted"]] = row.get(r["predicted"], 0) + 1
+    return {"format": "fame-eval-real/1", "folds": plan, "per_category": per_category,
+            "skipped": skipped, "all": summary(rows), "ikea": summary(ikea),
+            "by_source": split(rows, "source"), "by_category": split(rows, "category"),
+            "library_only": {"all": summary(baseline),
+                             "ikea": summary([r for r in baseline
+                                              if r["source"].startswith("ikea")]),
+                             "by_source": split(baseline, "source")},
+            "confusion": confusion, "rows": rows}

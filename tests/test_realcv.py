@@ -1,0 +1,124 @@
+"""Grouped cross-validation on real furniture: groups, folds and the evaluation's pieces."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from fame.datasets import REAL_SETS, grouped_folds, product_of, real_set_models, realdata_dir
+
+
+def model_folder(root: Path, source: str, name: str, word: str) -> Path:
+    folder = root / source / name
+    folder.mkdir(parents=True)
+    (folder / "manifest.json").write_text(json.dumps({"name": name, "category": word}))
+    return folder
+
+
+def test_an_ikea_product_is_one_group_across_both_sets_and_a_coseg_chair_its_own(tmp_path):
+    a = model_folder(tmp_path, "ikea", "table_lack_0825", "table")
+    b = model_folder(tmp_path, "ikea_manuals", "table_lack", "table")
+    c = model_folder(tmp_path, "ikea", "tvunit_lack_0829", "tvunit")
+    d = model_folder(tmp_path, "ikea_manuals", "chair_applaro_2", "chair")
+    e = model_folder(tmp_path, "ikea", "tvunit_0406", "tvunit")
+    f = model_folder(tmp_path, "ikea", "swivel_chair_0700", "swivel")
+    g = model_folder(tmp_path, "coseg_chairs", "coseg_chair_0002", "chair")
+    assert product_of(a) == product_of(b) == product_of(c) == "ikea:lack"
+    assert product_of(d) == "ikea:applaro"
+    assert product_of(e) == "ikea:tvunit_0406"
+    assert product_of(f) == "ikea:chair"
+    assert product_of(g) == "coseg_chairs:coseg_chair_0002"
+
+
+def test_grouped_folds_keep_a_group_together_and_balance_the_folds():
+    groups = ["a"] * 6 + ["b"] * 3 + ["c"] * 3 + [f"s{i}" for i in range(18)]
+    folds = grouped_folds(groups, 5, seed=3)
+    for g in set(groups):
+        assert len({f for f, h in zip(folds, groups) if h == g}) == 1
+    sizes = [folds.count(k) for k in range(5)]
+    assert max(sizes) - min(sizes) <= 1 and sum(sizes) == len(groups)
+    assert grouped_folds(groups, 5, seed=3) == folds  # the same seed, the same folds
+    with pytest.raises(ValueError):
+        grouped_folds(groups, 1)
+
+
+@pytest.mark.skipif(realdata_dir() is None, reason="real data absent")
+def test_no_real_product_falls_in_two_folds():
+    models = [m for s in REAL_SETS for m in real_set_models(s)]
+    groups = [product_of(m) for m in models]
+    folds = grouped_folds(groups, 5)
+    fold_of = {}
+    for g, f in zip(groups, folds):
+        assert fold_of.setdefault(g, f) == f
+    assert len(set(folds)) == 5
+
+
+def export_model(shape, folder: Path, word: str, up="z") -> Path:
+    """Write a library shape as a real model folder: one OBJ per part and a manifest."""
+    import numpy as np
+
+    folder.mkdir(parents=True)
+    parts = []
+    turn = {"z": np.eye(3), "y": np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])}[up]
+    for i, pid in enumerate(shape.part_ids):
+        mesh = shape.part_mesh(pid).copy()
+        mesh.vertices = np.asarray(mesh.vertices) @ turn.T  # +Z up becomes +UP up
+        mesh.export(folder / f"part_{i:02d}.obj")
+        parts.append({"index": i, "file": f"part_{i:02d}.obj", "semantic_guess": []})
+    (folder / "manifest.json").write_text(json.dumps(
+        {"name": folder.name, "category": word, "up_axis": up, "parts": parts}))
+    return folder
+
+
+@pytest.fixture(scope="module")
+def fake_real(tmp_path_factory):
+    """Three small real sets made of library shapes of seed 4: two IKEA-like sets sharing
+    products (one y up), one COSEG-like set of chairs with a truth file, a misc model."""
+    from fame.library import generate
+
+    root = tmp_path_factory.mktemp("realdata")
+    for i, name in enumerate(["table_lack_0001", "table_klubbo_0002", "chair_agne_0003",
+                              "chair_ivar_0004", "shelf_ivar_0005", "misc_satsumas_0006"]):
+        kind = name.split("_")[0]
+        shape = generate("table" if kind == "misc" else kind, 4, i)
+        export_model(shape, root / "ikea" / name, kind)
+    for i, name in enumerate(["table_lack", "chair_agne", "cart_rasker"]):
+        shape = generate(name.split("_")[0], 4, 10 + i)
+        export_model(shape, root / "ikea_manuals" / name, name.split("_")[0], up="y")
+    truth = {}
+    for i in range(4):
+        shape = generate("chair", 4, 20 + i)
+        folder = export_model(shape, root / "coseg_chairs" / f"coseg_chair_{i:04d}", "chair")
+        for k, pid in enumerate(shape.part_ids):
+            truth[f"{folder.name}/part_{k:02d}.obj"] = {"word": shape.part(pid).name,
+                                                       "label": shape.part(pid).label}
+    (root / "coseg_chairs" / "truth.json").write_text(json.dumps(truth))
+    return root
+
+
+def test_grouped_cross_validation_scores_every_real_model_once_and_never_trains_on_it(
+        trained, fake_real):
+    from fame.functionality.realcv import grouped_cv
+
+    result = grouped_cv(trained["examples"], trained["models"], folds=3, root=fake_real,
+                        per_category=2, upright=False, workers=0)
+    rows = result["rows"]
+    names = sorted(f"{r['source']}/{r['model']}" for r in rows)
+    assert len(names) == len(set(names)) == 12  # 13 models, the misc one skipped
+    assert [s["model"] for s in result["skipped"]] == ["misc_satsumas_0006"]
+    assert "'misc' is not mapped" in result["skipped"][0]["why"]
+    for fold in result["folds"]:
+        assert not set(fold["train"]) & set(fold["test"])
+        trained_on = [n for n in fold["train"] if n.startswith("coseg")]
+        assert len(trained_on) <= 2  # per_category
+    fold_of = {f"{r['source']}/{r['model']}": r["fold"] for r in rows}
+    assert fold_of["ikea/table_lack_0001"] == fold_of["ikea_manuals/table_lack"]
+    assert fold_of["ikea/chair_ivar_0004"] == fold_of["ikea/shelf_ivar_0005"]
+    coseg = result["by_source"]["coseg_chairs"]
+    assert coseg["models"] == 4 and coseg["part_labels"] > 0
+    assert 0.0 <= coseg["part_label_accuracy"] <= 1.0
+    # library chairs and tables under models of chairs, tables, carts and shelves
+    assert result["all"]["top1_strict"] >= 0.75
+    assert set(result["confusion"]) == {"chair", "table", "cart", "shelf"}
