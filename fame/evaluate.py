@@ -127,7 +127,15 @@ def eval_upright(count: int = 10, seed: int = 1, data=None, log=None) -> dict:
     result = {"library": {"seed": seed, "count": count, **_upright_summary(rows)}}
     real = _real_upright_cases(data, log)
     if real is not None:
-        result["ikea"] = {**_upright_summary(real[0]), "not_read": real[1]}
+        from .importer.upright import load_weights
+
+        fitted = set(load_weights().get("real_models", []))
+        seen = {r["model"] for r in real[0]}
+        trained = sorted(m for m in fitted if m.split("/")[-1] in seen)
+        result["ikea"] = {**_upright_summary(real[0]), "not_read": real[1],
+                          "trained_on": len(trained),
+                          "note": "the detector was fitted on these models too: held-out "
+                                  "figures come from `fame eval real`" if trained else None}
         rows = rows + real[0]
     result.update({"upright_accuracy": _upright_summary(rows)["upright_accuracy"],
                    "cases": len(rows), "keep_below": KEEP_BELOW,
@@ -139,23 +147,15 @@ def _turned_cases(meshes, truth: str, model: str, kind: str, **extra) -> list:
     """Detect the up of ``meshes`` (true up ``truth``) turned to each of the six ups."""
     from .importer.normalise import UP_ROTATIONS
     from .importer.upright import CANDIDATES, detect_up, turned
+    from .importer.upright_fit import to_z_up
 
-    upright = meshes if truth == "z" else _to_z_up(meshes, UP_ROTATIONS[truth])
+    upright = meshes if truth == "z" else to_z_up(meshes, UP_ROTATIONS[truth])
     rows = []
     for up in CANDIDATES:
         found = detect_up(turned(upright, up), path=model)
         rows.append({"model": model, "kind": kind, "true_up": up, "found_up": found["up_axis"],
                      "confidence": round(found["confidence"], 4), **extra})
     return rows
-
-
-def _to_z_up(meshes, rotation) -> list:
-    """Meshes rotated by ``rotation`` (a source turned to +Z up)."""
-    import numpy as np
-    import trimesh
-
-    return [trimesh.Trimesh(np.asarray(m.vertices) @ rotation.T, np.asarray(m.faces),
-                            process=False) for m in meshes]
 
 
 def _library_upright_cases(count: int, seed: int, log=None) -> list:
@@ -228,8 +228,34 @@ def _upright_summary(rows: list) -> dict:
                          for r in rows if not right(r)], **extra}
 
 
+def real_upright_features(log=None):
+    """Upright features of every real model beside the project that can be read
+    (:func:`fame.importer.upright_fit.model_features`), or ``None`` without real data."""
+    import numpy as np
+
+    from .datasets import REAL_SETS, real_set_models
+    from .importer.upright_fit import model_features
+
+    folders = [f for s in REAL_SETS for f in real_set_models(s)]
+    if not folders:
+        return None
+    features, names = [], []
+    for folder in folders:
+        try:
+            features.append(model_features(folder)[2])
+        except FameError as exc:
+            if log:
+                log(f"upright: {folder.parent.name}/{folder.name} skipped: {exc}")
+            continue
+        names.append(f"{folder.parent.name}/{folder.name}")
+    if log:
+        log(f"upright: {len(names)} real models join the fit")
+    return {"features": np.stack(features), "models": names}
+
+
 def fit_upright(count=None, log=None) -> dict:
-    """Refit the upright detector on library seed 0 and write its weights file.
+    """Refit the upright detector on library seed 0 (and every real model beside the
+    project, :func:`real_upright_features`) and write its weights file.
 
     Returns
     -------
@@ -242,10 +268,12 @@ def fit_upright(count=None, log=None) -> dict:
     from .importer.upright_fit import FIT_COUNT, fit_weights, write_weights
 
     start = time.perf_counter()
-    data = fit_weights(count=count or FIT_COUNT, log=log)
+    data = fit_weights(count=count or FIT_COUNT, log=log, real=real_upright_features(log))
     path = write_weights(data)
     arrays = ("low", "high", "mean", "scale", "term_mean", "term_scale", "weights")
-    return {"path": path.name, **{k: v for k, v in data.items() if k not in arrays},
+    return {"path": path.name, **{k: v for k, v in data.items()
+                                  if k not in arrays and k != "real_models"},
+            "real_models": len(data["real_models"]),
             "seconds": round(time.perf_counter() - start, 1)}
 
 

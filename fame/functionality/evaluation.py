@@ -494,7 +494,7 @@ def plot_confusion(confusion, png, title="held-out procedural shapes") -> None:
     cats = list(confusion)
     cols = cats + sorted({d for row in confusion.values() for d in row} - set(cats))
     mat = np.array([[confusion[c].get(d, 0) for d in cols] for c in cats], float)
-    fig, ax = plt.subplots(figsize=(8, 1.5 + 0.4 * len(cats)) if len(cats) < 10 else (8, 7))
+    fig, ax = plt.subplots(figsize=(8, 2.4 + 0.4 * len(cats)) if len(cats) < 10 else (8, 7))
     ax.imshow(mat / np.maximum(mat.sum(1, keepdims=True), 1), cmap="Blues", vmin=0, vmax=1)
     ax.set_xticks(range(len(cols)), cols, rotation=60, ha="right")
     ax.set_yticks(range(len(cats)), cats)

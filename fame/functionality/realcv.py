@@ -107,32 +107,6 @@ def import_real(sets, work, root=None, log=None):
     return models, skipped
 
 
-def upright_features(folder):
-    """A real model's upright candidate features: of its meshes as stored, and turned
-    to +Z up by its manifest's up axis (the truth).
-
-    Returns
-    -------
-    stored : numpy.ndarray
-        ``(6, k)`` features of the candidates of the meshes as stored.
-    truth : int
-        Index of the manifest's up axis in :data:`fame.importer.upright.CANDIDATES`.
-    upright : numpy.ndarray
-        ``(6, k)`` features of the meshes turned to +Z up (the true up is row 0).
-    """
-    from ..evaluate import _to_z_up
-    from ..importer import parse_up_axis, prepare_part, read_source
-    from ..importer.normalise import UP_ROTATIONS
-    from ..importer.upright import CANDIDATES, feature_matrix
-
-    parts, _, manifest = read_source(folder)
-    meshes = [prepare_part(p) for p in parts]
-    axis = parse_up_axis(manifest.get("up_axis", "z"))
-    upright = meshes if axis == "z" else _to_z_up(meshes, UP_ROTATIONS[axis])
-    return (feature_matrix(meshes, folder), CANDIDATES.index(axis),
-            feature_matrix(upright, folder))
-
-
 def upright_fold(library, train, test) -> list:
     """Fit the upright detector on library and real training features and measure it.
 
@@ -144,7 +118,8 @@ def upright_fold(library, train, test) -> list:
     library : numpy.ndarray
         ``(n, 6, k)`` upright features of the library's training shapes.
     train, test : list of tuple
-        :func:`upright_features` of the fold's real training and test models.
+        :func:`fame.importer.upright_fit.model_features` of the fold's real training
+        and test models.
 
     Returns
     -------
@@ -328,7 +303,7 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None) -> dict:
     """:func:`cross_validate` from the library's training ``examples`` and its models."""
     from ..datasets import REAL_SETS, grouped_folds, real_set_models
-    from ..importer.upright_fit import library_features
+    from ..importer.upright_fit import library_features, model_features
     from .evaluation import accepted_categories
 
     sets = [s for s in (sets or REAL_SETS) if real_set_models(s, root)]
@@ -341,7 +316,7 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
         models = [m for m in models if m.category in library_models]
         fold_of = grouped_folds([m.group for m in models], folds, seed)
         baseline = [score_real(library_models, m, accept) for m in models]
-        up = {m.name: upright_features(m.folder) for m in models} if upright else {}
+        up = {m.name: model_features(m.folder) for m in models} if upright else {}
         up_library = library_features(log=log)[0] if upright else None
         rows, plan = [], []
         for k in range(folds):

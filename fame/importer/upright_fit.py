@@ -130,6 +130,37 @@ def library_features(seed: int = FIT_SEED, count: int = FIT_COUNT, kinds=None, l
     return np.stack(features), ids
 
 
+def to_z_up(meshes, rotation) -> list:
+    """Meshes rotated by ``rotation`` (a source turned to +Z up)."""
+    import trimesh
+
+    return [trimesh.Trimesh(np.asarray(m.vertices) @ rotation.T, np.asarray(m.faces),
+                            process=False) for m in meshes]
+
+
+def model_features(folder):
+    """A real model's upright candidate features: of its part meshes as stored, and
+    turned to +Z up by its manifest's up axis (the truth).
+
+    Returns
+    -------
+    stored : numpy.ndarray
+        ``(6, k)`` features of the candidates of the meshes as stored.
+    truth : int
+        Index of the manifest's up axis in :data:`CANDIDATES`.
+    upright : numpy.ndarray
+        ``(6, k)`` features of the meshes turned to +Z up (the true up is row 0).
+    """
+    from . import parse_up_axis, prepare_part, read_source
+
+    parts, _, manifest = read_source(folder)
+    meshes = [prepare_part(p) for p in parts]
+    axis = parse_up_axis(manifest.get("up_axis", "z"))
+    upright = meshes if axis == "z" else to_z_up(meshes, UP_ROTATIONS[axis])
+    return (feature_matrix(meshes, folder), CANDIDATES.index(axis),
+            feature_matrix(upright, folder))
+
+
 def standardisation(features):
     """Mean and scale (standard deviation, 1 where it is 0) over all candidate rows."""
     rows = features.reshape(-1, features.shape[-1])
@@ -242,8 +273,8 @@ def best_penalty(table: dict) -> float:
 
 
 def fit_weights(seed: int = FIT_SEED, count: int = FIT_COUNT, kinds=None, l2=None,
-                log=None) -> dict:
-    """Fit the detector on library shapes; see the module docstring.
+                log=None, real=None) -> dict:
+    """Fit the detector on library shapes (and real ones); see the module docstring.
 
     Parameters
     ----------
@@ -254,6 +285,9 @@ def fit_weights(seed: int = FIT_SEED, count: int = FIT_COUNT, kinds=None, l2=Non
         (:func:`best_penalty`).
     log : callable, optional
         Progress lines.
+    real : dict, optional
+        Real training shapes: ``features`` (``(n, 6, k)`` upright features, the
+        third of :func:`model_features`) and ``models`` (their names, recorded).
 
     Returns
     -------
@@ -267,6 +301,8 @@ def fit_weights(seed: int = FIT_SEED, count: int = FIT_COUNT, kinds=None, l2=Non
 
     kinds = list(kinds or KINDS)
     features, _ = library_features(seed, count, kinds, log)
+    if real is not None and len(real["models"]):
+        features = np.concatenate([features, np.asarray(real["features"])])
     table = cross_validate(features) if l2 is None else {}
     if l2 is None:
         l2 = best_penalty(table)
@@ -278,6 +314,7 @@ def fit_weights(seed: int = FIT_SEED, count: int = FIT_COUNT, kinds=None, l2=Non
             "fit": "conditional (softmax) logistic regression over the six candidates, Newton, "
                    "L2 penalty chosen by cross-validation on the training shapes",
             "seed": seed, "count": count, "kinds": kinds, "shapes": int(len(features)),
+            "real_models": sorted(real["models"]) if real is not None else [],
             "cases": int(len(truth)), "l2": l2, "cross_validation": table,
             "training_accuracy": round(acc, 4), "training_log_loss": round(loss, 4),
             "keep_below": KEEP_BELOW, "command": "fame eval upright --fit"}
