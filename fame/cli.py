@@ -247,7 +247,8 @@ def cmd_eval(args):
 
     result = evaluate.run(args.what, args.data, args.models, args.out, count=args.count,
                           seed=args.seed, fit=args.fit, folds=args.folds,
-                          results=args.results, per_category=args.per_category)
+                          results=args.results, per_category=args.per_category,
+                          relabel=args.relabel)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -589,6 +590,9 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--per-category", type=int, default=None,
                    help="real: most real training shapes per category in a fold "
                         "(default 30; 0 learns from the library alone)")
+    s.add_argument("--relabel", type=int, default=0,
+                   help="real: rounds of re-labelling the real training shapes with each "
+                        "fold's models before learning again (default 0)")
     s.add_argument("--models", default=None, help="folder of CATEGORY.npz (for `models`)")
     s.add_argument("--out", default=None, help="folder for the evaluation's PNGs")
     s.add_argument("--fit", action="store_true",

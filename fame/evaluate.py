@@ -278,7 +278,7 @@ def fit_upright(count=None, log=None) -> dict:
 
 
 def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=False,
-        folds=5, results="results", per_category=None) -> dict:
+        folds=5, results="results", per_category=None, relabel=0) -> dict:
     """Run the evaluation ``what`` (``contacts``, ``models``, ``upright``, ``clones`` or
     ``real``)."""
     import sys
@@ -289,7 +289,7 @@ def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=Fal
     if what == "real":
         from .functionality.realcv import REAL_PER_CATEGORY, cross_validate, plot_confusion
 
-        result = cross_validate(results, folds, root=data, log=log,
+        result = cross_validate(results, folds, root=data, log=log, relabel=relabel,
                                 per_category=REAL_PER_CATEGORY if per_category is None
                                 else per_category)
         if out is not None:

@@ -122,3 +122,24 @@ def test_grouped_cross_validation_scores_every_real_model_once_and_never_trains_
     # library chairs and tables under models of chairs, tables, carts and shelves
     assert result["all"]["top1_strict"] >= 0.75
     assert set(result["confusion"]) == {"chair", "table", "cart", "shelf"}
+
+
+def test_relabelling_rounds_learn_from_labels_the_folds_models_predict(trained, fake_real,
+                                                                       monkeypatch):
+    from fame.functionality import realcv
+
+    seen = []
+    original = realcv.real_examples
+
+    def spy(models, label_models):
+        seen.append(label_models)
+        return original(models, label_models)
+
+    monkeypatch.setattr(realcv, "real_examples", spy)
+    result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
+                               per_category=1, upright=False, workers=0, relabel=1)
+    assert result["relabel"] == 1 and result["all"]["models"] == 12
+    # per fold: first labelled by the library-only models, then by the fold's own models
+    assert len(seen) == 4
+    assert seen[0] is trained["models"] and seen[2] is trained["models"]
+    assert seen[1] is not trained["models"] and set(seen[1]) == set(trained["models"])

@@ -264,7 +264,8 @@ def summary(rows) -> dict:
 
 
 def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
-                   per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None) -> dict:
+                   per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None,
+                   relabel=0) -> dict:
     """Grouped ``folds``-fold cross-validation of the category models on the real sets.
 
     Parameters
@@ -286,6 +287,9 @@ def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
         Also fit the upright detector in each fold (on the library's training
         shapes and the fold's real training shapes) and measure it on the fold's
         models as stored and turned (:func:`upright_fold`).
+    relabel : int
+        Rounds of re-labelling the real training shapes with the fold's models
+        (:func:`grouped_cv`).
 
     Returns
     -------
@@ -296,12 +300,18 @@ def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
 
     library_models = load_models(Path(results) / "models")
     return grouped_cv(library_examples(results, log), library_models, folds, seed, sets, root,
-                      per_category, upright, workers, log)
+                      per_category, upright, workers, log, relabel)
 
 
 def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
-               per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None) -> dict:
-    """:func:`cross_validate` from the library's training ``examples`` and its models."""
+               per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None,
+               relabel=0) -> dict:
+    """:func:`cross_validate` from the library's training ``examples`` and its models.
+
+    ``relabel`` rounds re-predict the labels of the fold's real training shapes without
+    truth with the models the fold has just learned, and learn again (0: the labels of
+    the library-only models).
+    """
     from ..datasets import REAL_SETS, grouped_folds, real_set_models
     from ..importer.upright_fit import library_features, model_features
     from .evaluation import accepted_categories
@@ -326,6 +336,9 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                          "test": [f"{m.source}/{m.name}" for m in test]})
             trained = train_models(library + real_examples(train, library_models), categories,
                                    workers)
+            for _ in range(relabel):
+                trained = train_models(library + real_examples(train, trained), categories,
+                                       workers)
             found = upright_fold(up_library, [up[m.name] for m in train],
                                  [up[m.name] for m in test]) if upright else [{}] * len(test)
             for m, u in zip(test, found):
@@ -334,7 +347,7 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                 s = summary(rows[-len(test):]) if test else {}
                 log(f"fold {k + 1}/{folds}: {len(train)} real training shapes, {len(test)} "
                     f"scored, top-1 strict {s.get('top1_strict')}")
-    return report(rows, baseline, skipped, plan, per_category)
+    return {**report(rows, baseline, skipped, plan, per_category), "relabel": relabel}
 
 
 def plot_confusion(confusion, png) -> None:
