@@ -95,6 +95,8 @@ def fake_real(tmp_path_factory):
             truth[f"{folder.name}/part_{k:02d}.obj"] = {"word": shape.part(pid).name,
                                                        "label": shape.part(pid).label}
     (root / "coseg_chairs" / "truth.json").write_text(json.dumps(truth))
+    broken = export_model(generate("table", 4, 30), root / "ikea" / "table_broken_0009", "table")
+    (broken / "part_00.obj").write_bytes(b"v 0 0 nan\nf 1 2 3\n\x00\xff")  # unreadable
     return root
 
 
@@ -106,9 +108,11 @@ def test_grouped_cross_validation_scores_every_real_model_once_and_never_trains_
                         per_category=2, upright=False, workers=0)
     rows = result["rows"]
     names = sorted(f"{r['source']}/{r['model']}" for r in rows)
-    assert len(names) == len(set(names)) == 12  # 13 models, the misc one skipped
-    assert [s["model"] for s in result["skipped"]] == ["misc_satsumas_0006"]
-    assert "'misc' is not mapped" in result["skipped"][0]["why"]
+    assert len(names) == len(set(names)) == 12  # 14 models, the misc and broken ones skipped
+    skipped = {s["model"]: s["why"] for s in result["skipped"]}
+    assert set(skipped) == {"misc_satsumas_0006", "table_broken_0009"}
+    assert "'misc' is not mapped" in skipped["misc_satsumas_0006"]
+    assert "part_00.obj" in skipped["table_broken_0009"]
     for fold in result["folds"]:
         assert not set(fold["train"]) & set(fold["test"])
         trained_on = [n for n in fold["train"] if n.startswith("coseg")]

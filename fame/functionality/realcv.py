@@ -90,6 +90,10 @@ def import_real(sets, work, root=None, log=None):
             except FameError as exc:
                 skipped.append({"source": source, "model": folder.name, "why": str(exc)})
                 continue
+            except Exception as exc:  # a broken model must not stop the evaluation
+                skipped.append({"source": source, "model": folder.name,
+                                "why": f"import failed: {type(exc).__name__}: {exc}"})
+                continue
             shape = load_shape(path)
             known = [c for c in shape.categories if c in CATEGORIES]
             if not known:
@@ -102,6 +106,9 @@ def import_real(sets, work, root=None, log=None):
                                     shape.meta["source"].get("labels") == "truth.json",
                                     folder))
         if log:
+            for s in skipped:
+                if s["source"] == source:
+                    log(f"warning: {source}/{s['model']} skipped: {s['why']}")
             log(f"{source}: {sum(m.source == source for m in models)} of {len(folders)} "
                 "models imported with a category")
     return models, skipped
