@@ -209,7 +209,7 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         # (the combinatorial one would otherwise search every category)
         result, ps = match_shape(shape, props, graph, models, method, search.width,
                                  search.start_parts, searched_categories(shape, models),
-                                 rooms=room)
+                                 rooms=room, backs=leaning)
         write_json(where["scores"], scores_artefact(ps, result))
         lap("match")
         save_descriptor(descriptor(shape), where["lfd"])

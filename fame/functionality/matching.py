@@ -142,9 +142,12 @@ class PartialShapes:
         Category -> :class:`fame.functionality.model.CategoryModel`.
     rooms : list, optional
         The shape's :func:`fame.functionality.room.rooms`, where already measured.
+    backs : list, optional
+        The shape's :func:`fame.functionality.room.backs`, where already measured
+        (with ``rooms``).
     """
 
-    def __init__(self, shape, props, graph, models, rooms=None):
+    def __init__(self, shape, props, graph, models, rooms=None, backs=None):
         if not models:
             raise FameError("no category models given", shape.id)
         self.shape, self.props, self.models = shape, props, models
@@ -156,7 +159,7 @@ class PartialShapes:
         self._fields, self._whole_fields = (None, None, {}), {}
         self._rooms, self.rooms, self.backs, self._loads = None, [], [], {}
         if rooms is not None:
-            self._measure_rooms(rooms)
+            self._measure_rooms(rooms, backs)
         self.category_evaluations = 0
         self.whole = self._whole()
 
@@ -267,12 +270,12 @@ class PartialShapes:
                 not (mask & self.rooms_blocked(category))
         return self._space[key]
 
-    def _measure_rooms(self, measured=None):
+    def _measure_rooms(self, measured=None, leaning=None):
         """Measure (or take) the rooms of the seats and beds and the backs' seats."""
         from .room import backs, rooms
 
         self.rooms = list(rooms(self.shape) if measured is None else measured)
-        self.backs = backs(self.shape)
+        self.backs = list(backs(self.shape) if leaning is None else leaning)
         self._rooms = self.validity.mask([r["part"] for r in self.rooms if r["blocked"]]
                                          + [b["part"] for b in self.backs if b["serves"] is None])
 
@@ -497,7 +500,7 @@ def match(ps: PartialShapes, method: str, width: int = 2, start_parts: int = 3,
 
 
 def match_shape(shape, props, graph, models, method: str = "reverse-beam", width: int = 2,
-                start_parts: int = 3, categories=None, rooms=None):
+                start_parts: int = 3, categories=None, rooms=None, backs=None):
     """Score a shape by partial matching from scratch (whole-shape scoring included).
 
     Returns
@@ -508,7 +511,7 @@ def match_shape(shape, props, graph, models, method: str = "reverse-beam", width
         The partial shapes and their visited table.
     """
     started = time.perf_counter()
-    ps = PartialShapes(shape, props, graph, models, rooms)
+    ps = PartialShapes(shape, props, graph, models, rooms, backs)
     result = match(ps, method, width, start_parts, categories)
     result.seconds = time.perf_counter() - started
     result.category_evaluations = ps.category_evaluations

@@ -23,6 +23,7 @@ from __future__ import annotations
 import pickle
 import tempfile
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -55,6 +56,9 @@ class RealModel:
         Whether its part labels came from a ``truth.json``.
     folder : pathlib.Path
         The source model folder.
+
+    Its analysis points, their properties and its upright features are computed
+    once, when first asked for, and shared by every fold.
     """
 
     source: str
@@ -64,6 +68,28 @@ class RealModel:
     path: Path
     truth: bool
     folder: Path
+
+    @cached_property
+    def cloud(self):
+        """The shape's analysis points (:func:`fame.preprocess.sample`, default parameters)."""
+        from ..preprocess import PreprocessParams, sample
+        from ..shape import load_shape
+
+        return sample(load_shape(self.path), PreprocessParams())
+
+    @cached_property
+    def props(self):
+        """The :class:`~fame.functionality.properties.ShapeProperties` of :attr:`cloud`."""
+        from .properties import ShapeProperties
+
+        return ShapeProperties.from_cloud(self.cloud)
+
+    @cached_property
+    def upright(self):
+        """Its upright features (:func:`fame.importer.upright_fit.model_features`)."""
+        from ..importer.upright_fit import model_features
+
+        return model_features(self.folder)
 
 
 def import_real(sets, work, root=None, log=None):
@@ -153,13 +179,11 @@ def labelled(model: RealModel, label_models):
     """The real model's shape with part labels: its truth, else predicted by the model
     of its category (:func:`fame.functionality.scoring.label_parts`)."""
     from ..shape import load_shape
-    from .properties import ShapeProperties
     from .scoring import label_parts
 
     shape = load_shape(model.path)
     if not model.truth:
-        labels = label_parts(label_models[model.category], ShapeProperties.of_shape(shape),
-                             shape.parts)["labels"]
+        labels = label_parts(label_models[model.category], model.props, shape.parts)["labels"]
         for p in shape.parts:
             p.label = labels[p.id]
     return shape
@@ -167,15 +191,13 @@ def labelled(model: RealModel, label_models):
 
 def real_examples(models, label_models) -> list:
     """Training examples of real models: their simulated scenes on their labelled parts."""
-    from ..preprocess import PreprocessParams, sample
     from .scenes import simulate
     from .train import make_example
 
     out = []
     for m in models:
         shape = labelled(m, label_models)
-        cloud = sample(shape, PreprocessParams())
-        out.append(make_example(shape, cloud, simulate(shape, cloud)))
+        out.append(make_example(shape, m.cloud, simulate(shape, m.cloud)))
     return out
 
 
@@ -235,11 +257,10 @@ def score_real(models, model: RealModel, accept) -> dict:
     """One real model's recognition under ``models``, and its part labels against truth."""
     from ..shape import load_shape
     from .evaluation import all_scores, margin, top1
-    from .properties import ShapeProperties
     from .scoring import label_parts
 
     shape = load_shape(model.path)
-    props = ShapeProperties.of_shape(shape)
+    props = model.props
     scores = all_scores(models, props)
     best = top1(scores)
     row = {"source": model.source, "model": model.name, "group": model.group,
@@ -320,7 +341,7 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
     the library-only models).
     """
     from ..datasets import REAL_SETS, grouped_folds, real_set_models
-    from ..importer.upright_fit import library_features, model_features
+    from ..importer.upright_fit import library_features
     from .evaluation import accepted_categories
 
     sets = [s for s in (sets or REAL_SETS) if real_set_models(s, root)]
@@ -333,7 +354,6 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
         models = [m for m in models if m.category in library_models]
         fold_of = grouped_folds([m.group for m in models], folds, seed)
         baseline = [score_real(library_models, m, accept) for m in models]
-        up = {m.name: model_features(m.folder) for m in models} if upright else {}
         up_library = library_features(log=log)[0] if upright else None
         rows, plan = [], []
         for k in range(folds):
@@ -346,8 +366,8 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
             for _ in range(relabel):
                 trained = train_models(library + real_examples(train, trained), categories,
                                        workers)
-            found = upright_fold(up_library, [up[m.name] for m in train],
-                                 [up[m.name] for m in test]) if upright else [{}] * len(test)
+            found = upright_fold(up_library, [m.upright for m in train],
+                                 [m.upright for m in test]) if upright else [{}] * len(test)
             for m, u in zip(test, found):
                 rows.append({**score_real(trained, m, accept), **u, "fold": k})
             if log:
