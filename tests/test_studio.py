@@ -386,12 +386,13 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         web.screenshot(tmp_path / "generation.png")
         d.find_element(By.ID, "save").click()
         path = project / "selections" / "gen1.txt"
-        for _ in range(100):
-            if path.exists():
+        constraints = project / "selections/gen2.constraints.txt"
+        for _ in range(200):
+            if path.exists() and constraints.exists():
                 break
             time.sleep(0.05)
         assert read_selection(path, 1) == want
-        assert read_constraints(project / "selections/gen2.constraints.txt") == ["support"]
+        assert read_constraints(constraints) == ["support"]
 
         sid = want[0]
         shape_ms = web.open(f"{url}/shape/{sid}")

@@ -187,9 +187,11 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
         constraints = data.get("constraints")
         if constraints is not None:
             constraints = check_labels(constraints, f"gen{n + 1}.constraints.txt")
-        written = [write_selection(n, ids, selections_path, folder.root)]
+        # The constraints go first: a picks file on disk means the whole save is there.
+        written = []
         if constraints is not None:
             written.append(write_constraints(n + 1, constraints, selections_path))
+        written.insert(0, write_selection(n, ids, selections_path, folder.root))
         return jsonify(written=[str(p.relative_to(workdir)) if p.is_relative_to(workdir)
                                 else str(p) for p in written], ids=ids,
                        constraints=constraints)
