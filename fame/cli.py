@@ -242,6 +242,18 @@ def cmd_bench(args):
     print(json.dumps(result, indent=None if args.json else 1))
 
 
+def caps(text: str):
+    """``--per-category``: one count, or a comma-separated list of counts to choose among."""
+    try:
+        values = [int(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a count or comma-separated counts (30,100), got {text!r}") from None
+    if any(v < 0 for v in values):
+        raise argparse.ArgumentTypeError(f"counts must be 0 or more, got {text!r}")
+    return values[0] if len(values) == 1 else values
+
+
 def cmd_eval(args):
     from . import evaluate
 
@@ -587,9 +599,11 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--folds", type=int, default=5, help="real: number of grouped folds")
     s.add_argument("--results", default="results",
                    help="real: a finished run's results (library training shapes, models)")
-    s.add_argument("--per-category", type=int, default=None,
+    s.add_argument("--per-category", type=caps, default=None,
                    help="real: most real training shapes per category in a fold "
-                        "(default 30; 0 learns from the library alone)")
+                        "(default 30; 0 learns from the library alone); several, comma "
+                        "separated (30,100), are chosen among in each fold by an inner "
+                        "grouped cross-validation on its training models")
     s.add_argument("--relabel", type=int, default=0,
                    help="real: rounds of re-labelling the real training shapes with each "
                         "fold's models before learning again (default 0)")

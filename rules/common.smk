@@ -66,13 +66,27 @@ def shape_targets():
     )
 
 
+# Real data sets the models also learn from (results/models_real; none by default).
+REAL = config["models"]["real"]
+# The workflow's inputs taken from the real sets: kept out of training, with their product.
+from fame.functionality.realtrain import held_out_groups
+
+REAL_HELD_OUT = held_out_groups([e["path"] for e in config["inputs"]], REAL["root"]) \
+    if REAL["sets"] else []
+
+
 def model_targets():
-    """The functionality models and their normalisation table."""
-    return expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
+    """The functionality models and their normalisation table; with real sets configured,
+    the models learned from the library and the real shapes too."""
+    out = expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
         "results/models/normalization.json",
         "results/models/evaluation.json",
         "results/scenes/sheet.png",
     ]
+    if REAL["sets"]:
+        out += expand("results/models_real/{category}.npz", category=MODEL_CATEGORIES) + [
+            "results/models_real/normalization.json"]
+    return out
 
 
 def matching_targets():

@@ -29,8 +29,8 @@ rule model:
     wildcard_constraints:
         category=alternatives(MODEL_CATEGORIES),
     params:
-        relevance=config.get("models", {}).get("relevance", "fisher"),
-        space=config.get("models", {}).get("space", "box"),
+        relevance=config["models"]["relevance"],
+        space=config["models"]["space"],
     resources:
         mem_mb=3000,
         runtime=30,
@@ -42,16 +42,70 @@ rule model:
         "../scripts/model.py"
 
 
+# Real furniture the models also learn from (config models.real): each set prepared once
+# (imported, labelled, sampled, its scenes simulated), then models learned from the library
+# and the real shapes together, in results/models_real (the library-only ones stay in
+# results/models: they label the real shapes without truth).
+rule real_set:
+    input:
+        models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
+    output:
+        directory("results/real_shapes/{dataset}"),
+    wildcard_constraints:
+        dataset=alternatives(REAL["sets"]),
+    params:
+        root=REAL["root"],
+        held_out=REAL_HELD_OUT,
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    log:
+        "logs/real_set/{dataset}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/real_set.py"
+
+
+rule model_real:
+    input:
+        shapes=expand("results/library/{kind}", kind=config["library"]["kinds"]),
+        points=expand("results/preprocess/library/{kind}", kind=config["library"]["kinds"]),
+        scenes=expand("results/scenes/{kind}", kind=config["library"]["kinds"]),
+        real=expand("results/real_shapes/{dataset}", dataset=REAL["sets"]),
+    output:
+        model="results/models_real/{category}.npz",
+        summary="results/models_real/{category}.json",
+    wildcard_constraints:
+        category=alternatives(MODEL_CATEGORIES),
+    params:
+        relevance=config["models"]["relevance"],
+        space=config["models"]["space"],
+        per_category=REAL["per_category"],
+        seed=REAL["seed"],
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    log:
+        "logs/model_real/{category}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/model.py"
+
+
 rule normalization:
     input:
-        expand("results/models/{category}.json", category=MODEL_CATEGORIES),
+        expand("results/{{models}}/{category}.json", category=MODEL_CATEGORIES),
     output:
-        "results/models/normalization.json",
+        "results/{models}/normalization.json",
+    wildcard_constraints:
+        models="models|models_real",
     resources:
         mem_mb=1000,
         runtime=5,
     log:
-        "logs/normalization.log",
+        "logs/normalization_{models}.log",
     conda:
         "../envs/fame.yaml"
     script:

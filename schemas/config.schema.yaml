@@ -128,6 +128,33 @@ properties:
         enum: [box, region]
         default: box
         description: How a model places its functional spaces on a shape. box, the median of the training shapes' agent boxes at the located patch's centre; region, a closed region shaped by the located patch (the convex hull of its heavy points, extruded along the agent's direction as far as it reaches). The README gives both measured.
+      real:
+        type: object
+        default: {}
+        description: Real furniture the models also learn from. With sets named, each set is prepared in results/real_shapes/SET (imported, its parts labelled by its truth.json or else by the library-only model of its category, its points and scenes; report.json lists what was imported and skipped), and the models learned from the library and these shapes together go to results/models_real (results/models stays library-only). Point evolution.models at results/models_real to score offspring with them. fame eval real measures such models by grouped cross-validation.
+        additionalProperties: false
+        properties:
+          sets:
+            type: array
+            items:
+              enum: [ikea, ikea_manuals, coseg_chairs]
+            uniqueItems: true
+            default: []
+            description: The real data sets to learn from (none by default).
+          root:
+            type: [string, "null"]
+            default: null
+            description: The folder holding the real data sets (default FAME_REALDATA, else shared/realdata beside the repository).
+          per_category:
+            type: integer
+            minimum: 0
+            default: 30
+            description: Most real training shapes per category, over all sets together (drawn with seed). 30 is as many as the library has of a kind; fame eval real measures it.
+          seed:
+            type: integer
+            minimum: 0
+            default: 0
+            description: Seed of the draw of the real training shapes.
   matching:
     type: object
     description: The partial-matching experiment (the seed's chapter 5) on two-parent hybrids of the parents (results/matching).

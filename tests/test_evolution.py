@@ -1,5 +1,7 @@
 """Evolution's pieces on real library shapes: the pool, Algorithm 1's plan, replay, selection."""
 
+import copy
+
 import numpy as np
 import pytest
 
@@ -331,6 +333,22 @@ def test_reason_kinds():
     assert reason_kind("unstable: the centre") == "unstable"
     assert reason_kind("cannot add missing label rolling (x)") == "label_not_added"
     assert reason_kind("something else") == "other"
+
+
+def test_an_offspring_lying_on_the_floor_is_too_low(population):
+    from fame.evolution.offspring import LOW_SHARE, too_low
+    from fame.shape import Shape
+
+    desk = population["desk_0007"].shape
+    top = max(desk.parts, key=lambda p: desk.part_mesh(p.id).bounds[1][2])
+    board = Shape.from_part_meshes("board", ["desk"], [top], [desk.part_mesh(top.id)])
+    board.lineage = {"parents": ["desk_0007", "chair_0000"]}
+    why = too_low(board, population)  # the desk's top alone, on the floor
+    assert why.startswith("too low:") and reason_kind(why) == "too_low"
+    assert f"{LOW_SHARE:.0%}" in why
+    whole = copy.copy(desk)
+    whole.lineage = {"parents": ["desk_0007", "chair_0000"]}
+    assert too_low(whole, population) is None
 
 
 def test_the_ranking_gives_the_best_of_each_category_first():

@@ -135,9 +135,9 @@ def test_relabelling_rounds_learn_from_labels_the_folds_models_predict(trained, 
     seen = []
     original = realcv.real_examples
 
-    def spy(models, label_models):
+    def spy(models, label_models, cache=None):
         seen.append(label_models)
-        return original(models, label_models)
+        return original(models, label_models, cache)
 
     monkeypatch.setattr(realcv, "real_examples", spy)
     result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
@@ -147,3 +147,73 @@ def test_relabelling_rounds_learn_from_labels_the_folds_models_predict(trained, 
     assert len(seen) == 4
     assert seen[0] is trained["models"] and seen[2] is trained["models"]
     assert seen[1] is not trained["models"] and set(seen[1]) == set(trained["models"])
+
+
+def test_a_cap_given_as_choices_is_chosen_in_each_fold_on_its_training_models_alone(
+        trained, fake_real, monkeypatch):
+    from fame.functionality import realcv
+
+    seen = []
+    original = realcv.choose_cap
+
+    def spy(library, library_models, models, choices, **kw):
+        seen.append({f"{m.source}/{m.name}" for m in models})
+        return original(library, library_models, models, choices, **kw)
+
+    monkeypatch.setattr(realcv, "choose_cap", spy)
+    result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
+                               per_category=[1, 3], upright=False, workers=0)
+    assert len(seen) == 2 and result["all"]["models"] == 12
+    for fold, inner in zip(result["folds"], seen):
+        assert not inner & set(fold["test"])  # the inner choice never sees the fold's test
+        assert inner >= set(fold["train"])
+        assert fold["chosen_per_category"] in (1, 3)
+        assert set(fold["inner_objective"]) == {1, 3}
+        coseg = [n for n in fold["train"] if n.startswith("coseg")]
+        assert len(coseg) <= fold["chosen_per_category"]
+
+
+def test_objective_weighs_each_source_alike():
+    from fame.functionality.realcv import objective
+
+    rows = [{"source": "coseg_chairs", "strict": True}] * 9 + [
+        {"source": "ikea", "strict": False}]
+    assert objective(rows) == 0.5
+    assert objective([]) == 0.0
+
+
+def test_a_prepared_real_set_holds_out_the_workflows_inputs_with_their_product(
+        trained, fake_real, tmp_path):
+    from fame.functionality.realtrain import (held_out_groups, prepare_real_set,
+                                              real_training_examples)
+
+    held = held_out_groups([fake_real / "ikea_manuals" / "table_lack", "data/examples/stool_parts"],
+                           fake_real)
+    assert held == ["ikea:lack"]
+    report = prepare_real_set("ikea", tmp_path / "ikea", trained["models"], fake_real, held,
+                              log=None)
+    ids = {r["id"] for r in report["imported"]}
+    why = {s["model"]: s["why"] for s in report["skipped"]}
+    assert "table_lack_0001" not in ids and "held out" in why["table_lack_0001"]
+    assert {"misc_satsumas_0006", "table_broken_0009"} <= set(why)
+    assert ids == {"table_klubbo_0002", "chair_agne_0003", "chair_ivar_0004", "shelf_ivar_0005"}
+    for r in report["imported"]:
+        assert r["labels"] == "predicted"
+        for sub, name in (("shapes", f"{r['id']}.json"), ("points", f"{r['id']}.points.ply"),
+                          ("scenes", f"{r['id']}.json")):
+            assert (tmp_path / "ikea" / sub / name).is_file()
+    coseg = prepare_real_set("coseg_chairs", tmp_path / "coseg", trained["models"], fake_real,
+                             log=None)
+    assert {r["labels"] for r in coseg["imported"]} == {"truth.json"}
+    examples = real_training_examples([tmp_path / "ikea", tmp_path / "coseg"], 2, seed=0)
+    chairs = [e for e in examples if "chair" in e.categories]
+    assert len(chairs) == 2 and len(examples) == 2 + 1 + 1  # chairs capped; a table, a shelf
+
+
+def test_a_missing_real_set_is_one_clear_error(trained, tmp_path):
+    from fame.errors import FameError
+    from fame.functionality.realtrain import prepare_real_set
+
+    with pytest.raises(FameError, match="real data set 'ikea' not found"):
+        prepare_real_set("ikea", tmp_path / "out", trained["models"], tmp_path / "none")
+    assert not (tmp_path / "out").exists()

@@ -153,6 +153,21 @@ def test_a_seat_out_of_reach_has_no_room():
     assert not R.rooms(chair)[0]["high"] and R.rooms(chair)[0]["height"] == pytest.approx(0.46)
 
 
+def test_a_seat_on_the_floor_seats_no_one():
+    chair = simple_chair("c")
+    seat = next(p for p in chair.parts if p.label == "sitting")
+    floor = Shape.from_part_meshes("floor", ["chair"], [seat], [chair.part_mesh(seat.id)])
+    (measured,) = R.rooms(floor)  # the seat alone, its legs gone: on the floor
+    assert measured["height"] < R.SEAT_LOW and measured["low"] and measured["blocked"]
+    assert not R.rooms(chair)[0]["low"]
+
+
+def test_library_seats_are_above_the_lowest_seat():
+    tops = [r["height"] for kind in ("chair", "stool", "bench", "sofa", "stroller")
+            for i in range(10) for r in R.rooms(generate(kind, 1, i)) if r["label"] == "sitting"]
+    assert tops and min(tops) > R.SEAT_LOW
+
+
 def test_the_room_is_at_human_size_in_the_shapes_units():
     chair = simple_chair("c")
     seat, (lo, hi) = seat_top(chair)

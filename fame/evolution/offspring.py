@@ -37,7 +37,10 @@ from .overlap import INTERPENETRATION
 from .placement import BOUNDS, Bounds
 
 #: Record format; a record of another format is never reused (what it holds has changed).
-FORMAT = "fame-offspring-record/3"
+FORMAT = "fame-offspring-record/4"
+#: An offspring standing lower than this share of its lowest parent (in metres) has lost
+#: what held it up: a table top or a seat left lying on the floor.
+LOW_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -107,6 +110,28 @@ def paths(gen_dir, sid: str, valid: bool = True) -> dict:
     return out
 
 
+def too_low(shape, population: dict):
+    """``too low: ...`` where ``shape`` stands lower than :data:`LOW_SHARE` of its lowest
+    parent (heights in metres, :func:`fame.functionality.room.metres_per_unit`), else
+    ``None``."""
+    import numpy as np
+
+    from ..functionality.room import metres_per_unit
+
+    def height(s):
+        return float(np.ptp(s.vertices[:, 2])) * metres_per_unit(s)
+
+    parents = [population[p].shape for p in shape.lineage["parents"] if p in population]
+    if not parents:
+        return None
+    lowest = min(height(p) for p in parents)
+    mine = height(shape)
+    if mine < LOW_SHARE * lowest:
+        return (f"too low: it stands {mine:.2f} m high, under {LOW_SHARE:.0%} of its lowest "
+                f"parent's {lowest:.2f} m")
+    return None
+
+
 def room_reason(room: list, leaning: list):
     """Why a person finds no room on a shape (``room blocked: ...``), or ``None``.
 
@@ -116,6 +141,9 @@ def room_reason(room: list, leaning: list):
         if r["high"]:
             return (f"room blocked: the top of part {r['part']} ({r['label']}) is "
                     f"{r['height']:.2f} m above the floor, out of a person's reach")
+        if r.get("low"):
+            return (f"room blocked: the top of part {r['part']} ({r['label']}) is "
+                    f"{r['height']:.2f} m above the floor, too low to sit on")
         if r["blocked"]:
             return (f"room blocked: {r['fill']:.0%} of the room above part {r['part']} "
                     f"({r['label']}) is covered by part(s) {r['blocked_by']}")
@@ -186,6 +214,8 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         small, big = worst["parts"]
         reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
                   f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
+    if reason is None:
+        reason = too_low(shape, population)
     room, leaning = rooms(shape, solids), backs(shape)
     if reason is None:
         reason = room_reason(room, leaning)

@@ -35,6 +35,9 @@ from ..errors import FameError
 #: before any fold was scored).
 REAL_PER_CATEGORY = 30
 
+#: Folds of the inner cross-validation that chooses among caps (:func:`choose_cap`).
+INNER_FOLDS = 3
+
 
 @dataclass
 class RealModel:
@@ -189,15 +192,26 @@ def labelled(model: RealModel, label_models):
     return shape
 
 
-def real_examples(models, label_models) -> list:
-    """Training examples of real models: their simulated scenes on their labelled parts."""
+def real_examples(models, label_models, cache=None) -> list:
+    """Training examples of real models: their simulated scenes on their labelled parts.
+
+    ``cache`` (a dict) keeps each model's example for later calls with the same
+    ``label_models``.
+    """
     from .scenes import simulate
     from .train import make_example
 
     out = []
     for m in models:
-        shape = labelled(m, label_models)
-        out.append(make_example(shape, m.cloud, simulate(shape, m.cloud)))
+        key = (m.source, m.name)
+        if cache is None or key not in cache:
+            shape = labelled(m, label_models)
+            example = make_example(shape, m.cloud, simulate(shape, m.cloud))
+            if cache is None:
+                out.append(example)
+                continue
+            cache[key] = example
+        out.append(cache[key])
     return out
 
 
@@ -216,12 +230,16 @@ def library_examples(results, log=None) -> list:
                          [results / "scenes" / k for k in kinds], log)
 
 
-def capped(models, per_category: int, seed: int) -> list:
-    """At most ``per_category`` of ``models`` per category, drawn with ``seed``."""
+def capped(models, per_category: int, seed: int, key=None) -> list:
+    """At most ``per_category`` of ``models`` per category, drawn with ``seed``.
+
+    ``key`` gives an item's category (default its ``category`` attribute).
+    """
+    key = key or (lambda m: m.category)
     rng = np.random.default_rng(seed)
     out = []
-    for c in sorted({m.category for m in models}):
-        mine = [m for m in models if m.category == c]
+    for c in sorted({key(m) for m in models}):
+        mine = [m for m in models if key(m) == c]
         keep = sorted(rng.permutation(len(mine))[:per_category])
         out.extend(mine[i] for i in keep)
     return out
@@ -273,6 +291,52 @@ def score_real(models, model: RealModel, accept) -> dict:
     return row
 
 
+def objective(rows) -> float:
+    """What the inner cross-validation maximises: the mean over sources of the strict
+    top-1 (so that the many COSEG chairs do not outweigh the IKEA sets)."""
+    by = {}
+    for r in rows:
+        by.setdefault(r["source"], []).append(r["strict"])
+    return float(np.mean([np.mean(v) for v in by.values()])) if by else 0.0
+
+
+def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed=0,
+               workers=2, cache=None, log=None) -> tuple:
+    """The cap on real training shapes per category, chosen by grouped cross-validation
+    on ``models`` alone (an outer fold's training models: its test models are not seen).
+
+    Returns
+    -------
+    best : int
+        The choice of ``choices`` with the highest :func:`objective` (the smaller on a tie).
+    scores : dict
+        Choice -> objective.
+    """
+    from ..datasets import grouped_folds
+    from .evaluation import accepted_categories
+
+    accept = accepted_categories()
+    categories = sorted(library_models)
+    fold_of = grouped_folds([m.group for m in models], folds, seed)
+    trained, scores = {}, {}
+    for cap in choices:
+        rows = []
+        for k in range(folds):
+            train = capped([m for m, f in zip(models, fold_of) if f != k], cap, seed)
+            key = tuple((m.source, m.name) for m in train)
+            if key not in trained:  # a cap above every category's count draws the same set
+                trained[key] = train_models(
+                    library + real_examples(train, library_models, cache), categories, workers)
+            rows += [score_real(trained[key], m, accept)
+                     for m, f in zip(models, fold_of) if f == k]
+        scores[cap] = round(objective(rows), 4)
+        if log:
+            log(f"  inner cross-validation, at most {cap} real shapes per category: "
+                f"{scores[cap]}")
+    best = max(choices, key=lambda c: (scores[c], -c))
+    return best, scores
+
+
 def summary(rows) -> dict:
     """Strict and accepted top-1, margin median and part-label accuracy of ``rows``."""
     if not rows:
@@ -309,8 +373,10 @@ def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
     root : path, optional
         The folder holding the real data sets (default
         :func:`fame.datasets.realdata_dir`).
-    per_category : int
-        Most real training shapes per category in a fold (0: the library alone).
+    per_category : int or list of int
+        Most real training shapes per category in a fold (0: the library alone). A
+        list is a choice made in each fold by an inner grouped cross-validation on
+        the fold's training models (:func:`choose_cap`).
     upright : bool
         Also fit the upright detector in each fold (on the library's training
         shapes and the fold's real training shapes) and measure it on the fold's
@@ -355,14 +421,24 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
         fold_of = grouped_folds([m.group for m in models], folds, seed)
         baseline = [score_real(library_models, m, accept) for m in models]
         up_library = library_features(log=log)[0] if upright else None
-        rows, plan = [], []
+        choices = [per_category] if isinstance(per_category, int) else list(per_category)
+        rows, plan, cache = [], [], {}
         for k in range(folds):
-            train = capped([m for m, f in zip(models, fold_of) if f != k], per_category, seed)
+            outer = [m for m, f in zip(models, fold_of) if f != k]
+            chosen = {}
+            cap = choices[0]
+            if len(choices) > 1:
+                if log:
+                    log(f"fold {k + 1}/{folds}: choosing the cap among {choices}")
+                cap, inner = choose_cap(library, library_models, outer, choices, seed=seed,
+                                        workers=workers, cache=cache, log=log)
+                chosen = {"chosen_per_category": cap, "inner_objective": inner}
+            train = capped(outer, cap, seed)
             test = [m for m, f in zip(models, fold_of) if f == k]
-            plan.append({"fold": k, "train": [f"{m.source}/{m.name}" for m in train],
+            plan.append({"fold": k, **chosen, "train": [f"{m.source}/{m.name}" for m in train],
                          "test": [f"{m.source}/{m.name}" for m in test]})
-            trained = train_models(library + real_examples(train, library_models), categories,
-                                   workers)
+            trained = train_models(library + real_examples(train, library_models, cache),
+                                   categories, workers)
             for _ in range(relabel):
                 trained = train_models(library + real_examples(train, trained), categories,
                                        workers)

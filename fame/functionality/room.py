@@ -13,7 +13,8 @@ however thin (backs and canopies, made to be over a seat, do not count:
 :data:`FILL` of its columns are covered (:func:`rooms`). A cart and a basket also need the room above
 their ``storage`` parts (:data:`LOADS`): a cart inside a shelf or under a
 board holds nothing. A person also reaches the seat: a ``sitting`` part whose
-top is more than :data:`SEAT_HIGH` metres above the floor has no room either. And
+top is more than :data:`SEAT_HIGH` metres above the floor, or less than :data:`SEAT_LOW`
+(a seat on the floor), has no room either. And
 a back serves the sitter only where it rises over a seat beside it
 (:func:`backs`: at least :data:`BACK_RISE` metres over the seat's top, within
 :data:`BACK_GAP` metres of its box): a chair's back stood in a shelf's compartment
@@ -57,6 +58,9 @@ WALL = 0.25
 #: seats reach 0.26 to 0.79 m, bar stools about 0.85; the rest leaves room for an
 #: import's estimated size, :func:`size_of`).
 SEAT_HIGH = 1.1
+#: The lowest seat top a person sits on, metres above the floor: a seat lying on the
+#: floor, its legs gone, seats no one (the library's seats are 0.26 m or more).
+SEAT_LOW = 0.2
 #: A back (``leaning``) serves a seat when its top is at least this many metres over the
 #: seat's top (the library's backs rise 0.08 m or more) ...
 BACK_RISE = 0.05
@@ -149,8 +153,9 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
     list of dict
         ``part``, ``label``, ``height`` (metres of its top above the floor),
         ``fill`` (the share of the room's columns covered), ``high`` (a seat out
-        of reach, above :data:`SEAT_HIGH`), ``blocked`` (``fill > FILL`` or
-        ``high``) and ``blocked_by`` (the parts that cover columns, most first).
+        of reach, above :data:`SEAT_HIGH`), ``low`` (a seat on the floor, below
+        :data:`SEAT_LOW`), ``blocked`` (``fill > FILL``, ``high`` or ``low``) and
+        ``blocked_by`` (the parts that cover columns, most first).
     """
     from ..solids import Solid
 
@@ -192,8 +197,10 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
         fill = float(covered.mean())
         up = (float(solids[part.id].hi[2]) - float(shape.vertices[:, 2].min())) * metres
         high = part.label == "sitting" and up > SEAT_HIGH
+        low = part.label == "sitting" and up < SEAT_LOW
         out.append({"part": part.id, "label": part.label, "height": round(up, 3),
-                    "fill": round(fill, 4), "high": high, "blocked": fill > FILL or high,
+                    "fill": round(fill, 4), "high": high, "low": low,
+                    "blocked": fill > FILL or high or low,
                     "blocked_by": [p for p, _ in sorted(by.items(), key=lambda kv: -kv[1])]})
     return out
 

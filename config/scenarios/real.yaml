@@ -1,0 +1,26 @@
+# Evolution from real furniture, scored by models that learned from real furniture too:
+# two COSEG chairs, an IKEA table and an IKEA bookcase, imported from the real data beside
+# the project (shared/realdata, not part of it), three generations.
+#   snakemake --cores 2 --configfile config/scenarios/real.yaml
+# The models in results/models_real learn from the library and from the real sets (at most
+# 30 real shapes of a category); the four parents, with every model of their IKEA product,
+# are kept out of their training (results/real_shapes/SET/report.json lists them).
+inputs:
+  - id: stool_parts
+    path: data/examples/stool_parts
+  - id: coseg_chair_0002
+    path: ../shared/realdata/coseg_chairs/coseg_chair_0002
+  - id: coseg_chair_0003
+    path: ../shared/realdata/coseg_chairs/coseg_chair_0003
+  - id: table_lack_0825
+    path: ../shared/realdata/ikea/table_lack_0825
+  - id: bookcase_billy_0190
+    path: ../shared/realdata/ikea/bookcase_billy_0190
+models:
+  real:
+    sets: [ikea, ikea_manuals, coseg_chairs]
+evolution:
+  results: results/scenarios/real
+  models: results/models_real
+  parents: [coseg_chair_0002, coseg_chair_0003, table_lack_0825, bookcase_billy_0190]
+  generations: 3

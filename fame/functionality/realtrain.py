@@ -1,0 +1,139 @@
+"""Real furniture as training shapes of the workflow's models (config ``models.real``).
+
+A real data set (:data:`fame.datasets.REAL_SETS`) is prepared once
+(:func:`prepare_real_set`): every model imported through the normal importer,
+its parts labelled (its ``truth.json``, else predicted by the library-only
+model of its category), its analysis points sampled and its interaction scenes
+simulated, each written as an artefact (``shapes/ID.json`` + ``ID.ply``,
+``points/ID.points.ply``, ``scenes/ID.json``, and ``report.json``: what was
+imported, with which labels, and what was skipped and why). The models then
+learn from the library's shapes and at most ``per_category`` of the prepared
+real shapes of each category (:func:`real_training_examples`), drawn as the
+cross-validation draws them (:func:`fame.functionality.realcv.capped`).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+from ..errors import FameError
+
+
+def held_out_groups(paths, root=None) -> list:
+    """The cross-validation groups (:func:`fame.datasets.product_of`) of those ``paths``
+    that are models of a real data set under ``root``: the workflow's own inputs taken
+    from the real sets, kept out of the real training shapes with their whole product."""
+    from ..datasets import REAL_SETS, product_of, realdata_dir
+
+    root = Path(root) if root is not None else realdata_dir()
+    if root is None:
+        return []
+    out = set()
+    for p in paths:
+        p = Path(p).resolve()
+        if p.parent.parent == root.resolve() and p.parent.name in REAL_SETS \
+                and (p / "manifest.json").is_file():
+            out.add(product_of(p))
+    return sorted(out)
+
+
+def prepare_real_set(name, out, library_models, root=None, held_out=(), log=print) -> dict:
+    """Import, label, sample and simulate every model of real data set ``name``.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`fame.datasets.REAL_SETS`.
+    out : path
+        The folder written: ``shapes/``, ``points/``, ``scenes/`` and ``report.json``.
+    library_models : dict
+        Category -> library-only model; labels the parts of models without truth.
+    root : path, optional
+        The folder holding the real data sets (default :func:`fame.datasets.realdata_dir`).
+    held_out : list of str
+        Groups (:func:`held_out_groups`) whose models are not prepared (skipped as held out).
+
+    Returns
+    -------
+    dict
+        The report: ``set``, ``imported`` (per model ``id``, ``category``, ``group``,
+        ``labels``: ``truth.json`` or ``predicted``, and ``unlabeled`` parts) and
+        ``skipped`` (``model``, ``why``).
+
+    Raises
+    ------
+    FameError
+        If the set has no models (absent real data).
+    """
+    from ..atomic import write_json
+    from ..datasets import real_set_models
+    from ..sampling import save_points
+    from ..schemas import validate
+    from ..shape import save_shape
+    from .realcv import import_real, labelled
+    from .scenes import simulate
+
+    if not real_set_models(name, root):
+        raise FameError(f"real data set {name!r} not found or empty (config models.real.root "
+                        "or FAME_REALDATA names the folder holding it)", root)
+    out = Path(out)
+    imported = []
+    with tempfile.TemporaryDirectory() as work:
+        models, skipped = import_real([name], work, root, log)
+        for m in models:
+            if m.group in held_out:
+                skipped.append({"source": name, "model": m.name,
+                                "why": f"held out: {m.group} is an input of the workflow"})
+                continue
+            if m.category not in library_models:
+                skipped.append({"source": name, "model": m.name,
+                                "why": f"category {m.category!r} has no model"})
+                continue
+            shape = labelled(m, library_models)
+            scene = simulate(shape, m.cloud)
+            validate(scene, "scene")
+            save_shape(shape, out / "shapes" / f"{shape.id}.json")
+            save_points(m.cloud, out / "points" / f"{shape.id}.points.ply")
+            write_json(out / "scenes" / f"{shape.id}.json", scene)
+            imported.append({"id": shape.id, "category": m.category, "group": m.group,
+                             "labels": "truth.json" if m.truth else "predicted",
+                             "unlabeled": sum(p.label is None for p in shape.parts),
+                             "parts": len(shape.parts)})
+    report = {"format": "fame-real-set/1", "set": name, "held_out": sorted(held_out),
+              "imported": imported,
+              "skipped": [{"model": s["model"], "why": s["why"]} for s in skipped]}
+    write_json(out / "report.json", report)
+    if log:
+        log(f"{name}: {len(imported)} models prepared, {len(skipped)} skipped")
+    return report
+
+
+def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None) -> list:
+    """Training examples of prepared real sets, at most ``per_category`` per category.
+
+    Parameters
+    ----------
+    set_dirs : list of path
+        Folders written by :func:`prepare_real_set`.
+    per_category : int
+        Most real shapes per category (drawn with ``seed``, over all sets together).
+    """
+    from ..schemas import read_json
+    from .realcv import capped
+    from .train import load_examples
+
+    examples, category = [], {}
+    for d in set_dirs:
+        d = Path(d)
+        report = read_json(d / "report.json")
+        category.update({r["id"]: r["category"] for r in report["imported"]})
+        examples += load_examples([d / "shapes"], [d / "points"], [d / "scenes"])
+    kept = capped(examples, per_category, seed, key=lambda e: category[e.id])
+    if log:
+        counts = {}
+        for e in kept:
+            counts[category[e.id]] = counts.get(category[e.id], 0) + 1
+        log(f"{len(kept)} of {len(examples)} real training shapes (at most {per_category} per "
+            f"category): {dict(sorted(counts.items()))}")
+    return kept
