@@ -332,6 +332,8 @@ def test_reason_kinds():
     assert reason_kind("duplicate of gen1_o0002 (same parts)") == "duplicate"
     assert reason_kind("unstable: the centre") == "unstable"
     assert reason_kind("cannot add missing label rolling (x)") == "label_not_added"
+    assert reason_kind("no function: nothing is left but support parts") == "no_function"
+    assert reason_kind("too low: it stands 0.08 m high") == "too_low"
     assert reason_kind("something else") == "other"
 
 

@@ -26,6 +26,7 @@ from ..errors import FameError
 #: Kinds of reasons a candidate is dropped, by the start of the reason.
 REASON_KINDS = (
     ("duplicate", "duplicate"), ("too large", "too_large"), ("too low", "too_low"),
+    ("no function", "no_function"),
     ("missing labels", "missing_labels"), ("missing label", "label_unavailable"),
     ("cannot add missing label", "label_not_added"),
     ("insertion impossible", "insertion_impossible"),

@@ -37,7 +37,7 @@ from .overlap import INTERPENETRATION
 from .placement import BOUNDS, Bounds
 
 #: Record format; a record of another format is never reused (what it holds has changed).
-FORMAT = "fame-offspring-record/4"
+FORMAT = "fame-offspring-record/5"
 #: An offspring standing lower than this share of its lowest parent (in metres) has lost
 #: what held it up: a table top or a seat left lying on the floor.
 LOW_SHARE = 0.5
@@ -214,6 +214,8 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         small, big = worst["parts"]
         reason = (f"interpenetration: {worst['share']:.0%} of part {small} (of "
                   f"{worst['origins'][0]}) lies inside part {big} (of {worst['origins'][1]})")
+    if reason is None and labels_of(shape) <= {"support"}:
+        reason = "no function: nothing is left but support parts"
     if reason is None:
         reason = too_low(shape, population)
     room, leaning = rooms(shape, solids), backs(shape)
