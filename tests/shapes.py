@@ -25,3 +25,22 @@ def simple_table(shape_id="simple_table"):
         parts.append(Part(1 + i, "leg", "support", "legs"))
         meshes.append(box([x - 0.025, y - 0.025, 0], [x + 0.025, y + 0.025, 0.72]))
     return Shape.from_part_meshes(shape_id, ["table"], parts, meshes)
+
+
+def export_model(shape, folder, word: str, up="z"):
+    """Write a library shape as a real model folder: one OBJ per part and a manifest."""
+    import json
+
+    import numpy as np
+
+    folder.mkdir(parents=True)
+    parts = []
+    turn = {"z": np.eye(3), "y": np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])}[up]
+    for i, pid in enumerate(shape.part_ids):
+        mesh = shape.part_mesh(pid).copy()
+        mesh.vertices = np.asarray(mesh.vertices) @ turn.T  # +Z up becomes +UP up
+        mesh.export(folder / f"part_{i:02d}.obj")
+        parts.append({"index": i, "file": f"part_{i:02d}.obj", "semantic_guess": []})
+    (folder / "manifest.json").write_text(json.dumps(
+        {"name": folder.name, "category": word, "up_axis": up, "parts": parts}))
+    return folder

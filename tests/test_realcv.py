@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
+from shapes import export_model
 
 from fame.datasets import REAL_SETS, grouped_folds, product_of, real_set_models, realdata_dir
 
@@ -53,23 +54,6 @@ def test_no_real_product_falls_in_two_folds():
     for g, f in zip(groups, folds):
         assert fold_of.setdefault(g, f) == f
     assert len(set(folds)) == 5
-
-
-def export_model(shape, folder: Path, word: str, up="z") -> Path:
-    """Write a library shape as a real model folder: one OBJ per part and a manifest."""
-    import numpy as np
-
-    folder.mkdir(parents=True)
-    parts = []
-    turn = {"z": np.eye(3), "y": np.array([[1.0, 0, 0], [0, 0, 1], [0, -1, 0]])}[up]
-    for i, pid in enumerate(shape.part_ids):
-        mesh = shape.part_mesh(pid).copy()
-        mesh.vertices = np.asarray(mesh.vertices) @ turn.T  # +Z up becomes +UP up
-        mesh.export(folder / f"part_{i:02d}.obj")
-        parts.append({"index": i, "file": f"part_{i:02d}.obj", "semantic_guess": []})
-    (folder / "manifest.json").write_text(json.dumps(
-        {"name": folder.name, "category": word, "up_axis": up, "parts": parts}))
-    return folder
 
 
 @pytest.fixture(scope="module")

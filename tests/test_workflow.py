@@ -130,3 +130,40 @@ def test_bad_parent_fails_its_job_only(workdir):
     assert not (workdir / "results" / "shapes" / "chair_a.json").exists()
     assert (workdir / "results" / "shapes" / "table_a.groups.json").exists()
     shutil.rmtree(workdir / "results")
+
+
+def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(workdir):
+    """models.real: the scheduler prepares the set and learns results/models_real from the
+    library and it; the input taken from the set is kept out of training."""
+    from shapes import export_model
+
+    from fame.library import generate
+
+    root = workdir / "realdata"
+    truth = {}
+    for i in range(3):
+        shape = generate("chair", 4, i)
+        folder = export_model(shape, root / "coseg_chairs" / f"coseg_chair_{i:04d}", "chair")
+        for k, pid in enumerate(shape.part_ids):
+            truth[f"{folder.name}/part_{k:02d}.obj"] = {"word": shape.part(pid).name,
+                                                       "label": shape.part(pid).label}
+    (root / "coseg_chairs" / "truth.json").write_text(json.dumps(truth))
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    config["inputs"].append({"id": "real_chair", "path": str(root / "coseg_chairs" /
+                                                             "coseg_chair_0001")})
+    config["models"]["real"] = {"sets": ["coseg_chairs"], "root": str(root)}
+    (workdir / "config.yaml").write_text(yaml.safe_dump(config))
+    run = snakemake(workdir, "results/models_real/chair.npz",
+                    "results/models_real/normalization.json")
+    assert run.returncode == 0, run.stderr[-3000:]
+    report = json.loads((workdir / "results/real_shapes/coseg_chairs/report.json").read_text())
+    assert report["held_out"] == ["coseg_chairs:coseg_chair_0001"]
+    assert sorted(r["id"] for r in report["imported"]) == ["coseg_chair_0000",
+                                                           "coseg_chair_0002"]
+    assert {r["labels"] for r in report["imported"]} == {"truth.json"}
+    assert [s["model"] for s in report["skipped"]] == ["coseg_chair_0001"]
+    log = (workdir / "logs/model_real/chair.log").read_text()
+    assert "2 of 2 real training shapes" in log
+    summary = json.loads((workdir / "results/models_real/chair.json").read_text())
+    library = json.loads((workdir / "results/models/chair.json").read_text())
+    assert len(summary["inside_scores"]) == len(library["inside_scores"]) + 2  # two more chairs
