@@ -83,9 +83,10 @@ def bench_preprocess(repeats: int = 5) -> dict:
 
 
 def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = False,
-        results: str = "results", generation: int | None = None) -> dict:
+        results: str = "results", generation: int | None = None, real: bool = False) -> dict:
     """Run the benchmark ``what`` (``count``, ``multifunctional``: of the ``offspring`` one;
-    ``results``, ``generation``: of the ``studio`` one)."""
+    ``results``, ``generation``: of the ``studio`` one; ``real``: of the ``training`` and
+    ``score`` ones, with real training shapes)."""
     if what == "studio":
         from .studio.browser import bench_studio
 
@@ -101,7 +102,9 @@ def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = Fa
 
         return bench_evolution(repeats=repeats)
     if what == "training":
-        return bench_training(repeats)
+        return bench_training(repeats, real=real)
+    if what == "score":
+        return bench_score(repeats, "results/models_real" if real else "results/models")
     if what == "segment":
         return bench_segment(repeats)
     return {"preprocess": bench_preprocess, "score": bench_score,
@@ -109,25 +112,32 @@ def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = Fa
 
 
 def _train_one(job):
-    """One model job of the workflow (``scripts/model.py``): read the examples, learn the model."""
+    """One model job of the workflow (``scripts/model.py``): read the examples (the library's,
+    and the prepared real sets' where given), learn the model."""
     import time
 
     from .functionality.train import load_examples, train_category
 
-    category, dirs = job
+    category, dirs, real = job
     start = time.perf_counter()
     examples = load_examples(*dirs)
+    if real:
+        from .functionality.realtrain import real_training_examples
+
+        examples += real_training_examples(real, 30)
     train_category(category, examples)
     return category, len(examples), time.perf_counter() - start
 
 
 def bench_training(repeats: int = 1, results="results", config="config.yaml",
-                   workers: int = 2) -> dict:
+                   workers: int = 2, real: bool = False) -> dict:
     """Seconds to learn every category model from the library the workflow built.
 
     Each category is one job, as in the workflow (read the training examples,
     learn the model), run on ``workers`` single-threaded processes like
-    ``snakemake --cores 2`` (:func:`fame.parallel.job_pool`).
+    ``snakemake --cores 2`` (:func:`fame.parallel.job_pool`). With ``real``, the
+    jobs of ``rule model_real``: the real sets prepared in ``results/real_shapes``
+    too (at most 30 real shapes a category, the default of ``models.real``).
 
     Returns
     -------
@@ -149,7 +159,12 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
     missing = [d for group in dirs for d in group if not Path(d).is_dir()]
     if missing:
         raise FameError("the library is not built (run snakemake first)", missing[0])
-    jobs = [(c, dirs) for c in CATEGORIES if c in kinds]
+    sets = sorted(str(p) for p in Path(results, "real_shapes").glob("*")
+                  if (p / "report.json").is_file()) if real else []
+    if real and not sets:
+        raise FameError("no real sets prepared (run the workflow with models.real.sets first)",
+                        Path(results, "real_shapes"))
+    jobs = [(c, dirs, sets) for c in CATEGORIES if c in kinds]
     walls, per_job, examples = [], {}, 0
     for _ in range(repeats):
         start = time.perf_counter()
@@ -158,7 +173,7 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
                 per_job.setdefault(category, []).append(seconds)
         walls.append(time.perf_counter() - start)
     return {"wall_s": round(statistics.median(walls), 1), "repeats": repeats, "workers": workers,
-            "examples": examples,
+            "examples": examples, "real_sets": [Path(s).name for s in sets],
             "job_s": {c: round(statistics.median(v), 1) for c, v in per_job.items()}}
 
 

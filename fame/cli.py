@@ -238,7 +238,7 @@ def cmd_bench(args):
 
     result = bench.run(args.what, repeats=args.repeats, count=args.count,
                        multifunctional=args.multifunctional, results=args.results,
-                       generation=args.generation)
+                       generation=args.generation, real=args.real)
     print(json.dumps(result, indent=None if args.json else 1))
 
 
@@ -585,6 +585,10 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--generation", type=int, default=None,
                    help="studio: the generation page to load (default: the one with the most "
                         "valid offspring)")
+    s.add_argument("--real", action="store_true",
+                   help="training: learn from the real sets prepared in results/real_shapes "
+                        "too (models.real), at most 30 a category; score: the models of "
+                        "results/models_real")
     s.set_defaults(func=cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
