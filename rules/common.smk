@@ -73,6 +73,14 @@ from fame.functionality.realtrain import held_out_groups
 
 REAL_HELD_OUT = held_out_groups([e["path"] for e in config["inputs"]], REAL["root"]) \
     if REAL["sets"] else []
+from fame.datasets import real_set_models
+
+_absent = [s for s in REAL["sets"] if not real_set_models(s, REAL["root"])]
+if _absent:
+    _where = REAL["root"] or "FAME_REALDATA or shared/realdata beside the repository"
+    raise ValueError(f"config [models/real/sets]: real data set(s) {_absent} not found (or "
+                     f"empty) in {_where}; expected a folder of model folders with "
+                     "manifest.json")
 
 
 def model_targets():

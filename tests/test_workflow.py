@@ -167,3 +167,14 @@ def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(wor
     summary = json.loads((workdir / "results/models_real/chair.json").read_text())
     library = json.loads((workdir / "results/models/chair.json").read_text())
     assert len(summary["inside_scores"]) == len(library["inside_scores"]) + 2  # two more chairs
+
+
+def test_an_absent_real_set_stops_the_run_before_any_work(workdir):
+    config = yaml.safe_load((workdir / "config.yaml").read_text())
+    config["models"]["real"] = {"sets": ["ikea"], "root": str(workdir / "no_such_folder")}
+    (workdir / "config.yaml").write_text(yaml.safe_dump(config))
+    run = snakemake(workdir, "-n")
+    assert run.returncode != 0
+    assert "config [models/real/sets]: real data set(s) ['ikea'] not found" in \
+        run.stdout + run.stderr
+    assert not (workdir / "results").exists()
