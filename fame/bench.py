@@ -122,9 +122,10 @@ def _train_one(job):
     start = time.perf_counter()
     examples = load_examples(*dirs)
     if real:
+        from .functionality.realcv import REAL_PER_CATEGORY
         from .functionality.realtrain import real_training_examples
 
-        examples += real_training_examples(real, 30)
+        examples += real_training_examples(real, REAL_PER_CATEGORY)
     train_category(category, examples)
     return category, len(examples), time.perf_counter() - start
 
@@ -137,7 +138,8 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
     learn the model), run on ``workers`` single-threaded processes like
     ``snakemake --cores 2`` (:func:`fame.parallel.job_pool`). With ``real``, the
     jobs of ``rule model_real``: the real sets prepared in ``results/real_shapes``
-    too (at most 30 real shapes a category, the default of ``models.real``).
+    too (at most :data:`~fame.functionality.realcv.REAL_PER_CATEGORY` real shapes a
+    category, the default of ``models.real``).
 
     Returns
     -------

@@ -587,7 +587,7 @@ def parser() -> argparse.ArgumentParser:
                         "valid offspring)")
     s.add_argument("--real", action="store_true",
                    help="training: learn from the real sets prepared in results/real_shapes "
-                        "too (models.real), at most 30 a category; score: the models of "
+                        "too (models.real), at most 100 a category; score: the models of "
                         "results/models_real")
     s.set_defaults(func=cmd_bench)
 
@@ -605,7 +605,7 @@ def parser() -> argparse.ArgumentParser:
                    help="real: a finished run's results (library training shapes, models)")
     s.add_argument("--per-category", type=caps, default=None,
                    help="real: most real training shapes per category in a fold "
-                        "(default 30; 0 learns from the library alone); several, comma "
+                        "(default 100; 0 learns from the library alone); several, comma "
                         "separated (30,100), are chosen among in each fold by an inner "
                         "grouped cross-validation on its training models")
     s.add_argument("--relabel", type=int, default=0,

@@ -148,8 +148,8 @@ properties:
           per_category:
             type: integer
             minimum: 0
-            default: 30
-            description: Most real training shapes per category, over all sets together (drawn with seed). 30 is as many as the library has of a kind; fame eval real measures it.
+            default: 100
+            description: Most real training shapes per category, over all sets together (drawn with seed). 100, chosen over 30 by the inner grouped cross-validation of fame eval real --per-category 30,100 in each of its five folds.
           seed:
             type: integer
             minimum: 0

@@ -201,3 +201,14 @@ def test_a_missing_real_set_is_one_clear_error(trained, tmp_path):
     with pytest.raises(FameError, match="real data set 'ikea' not found"):
         prepare_real_set("ikea", tmp_path / "out", trained["models"], tmp_path / "none")
     assert not (tmp_path / "out").exists()
+
+
+def test_the_workflows_default_cap_is_the_cross_validated_one():
+    import yaml
+
+    from fame.functionality.realcv import REAL_PER_CATEGORY
+
+    schema = yaml.safe_load((Path(__file__).resolve().parents[1] / "schemas" /
+                             "config.schema.yaml").read_text())
+    real = schema["properties"]["models"]["properties"]["real"]["properties"]
+    assert real["per_category"]["default"] == REAL_PER_CATEGORY

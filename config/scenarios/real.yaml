@@ -3,7 +3,7 @@
 # the project (shared/realdata, not part of it), three generations.
 #   snakemake --cores 2 --configfile config/scenarios/real.yaml
 # The models in results/models_real learn from the library and from the real sets (at most
-# 30 real shapes of a category); the four parents, with every model of their IKEA product,
+# 100 real shapes of a category); the four parents, with every model of their IKEA product,
 # are kept out of their training (results/real_shapes/SET/report.json lists them).
 inputs:
   - id: stool_parts

@@ -15,7 +15,9 @@ scenes on their parts, as for library shapes; an IKEA model's labels are
 predicted by the library-only model of its category, a COSEG chair's are its
 truth), at most :data:`REAL_PER_CATEGORY` real shapes of a category (drawn with
 the seed); then every real model of the fold is scored (:func:`score_real`).
-Nothing about a model of the fold is seen before it is scored.
+Nothing about a model of the fold is seen before it is scored. Given several
+caps, each fold chooses among them by a grouped cross-validation on its own
+training models (:func:`choose_cap`), never on its scored ones.
 """
 
 from __future__ import annotations
@@ -30,10 +32,11 @@ import numpy as np
 
 from ..errors import FameError
 
-#: Most real training shapes per category in a fold: as many as the library's training
-#: shapes of a kind (30), so that its procedural variety is not outweighed (fixed
-#: before any fold was scored).
-REAL_PER_CATEGORY = 30
+#: Most real training shapes per category in a fold. Chosen among 30 (as many as the
+#: library's shapes of a kind) and 100 by the inner grouped cross-validation of
+#: :func:`choose_cap` (``fame eval real --per-category 30,100``): every one of the five
+#: outer folds chose 100.
+REAL_PER_CATEGORY = 100
 
 #: Folds of the inner cross-validation that chooses among caps (:func:`choose_cap`).
 INNER_FOLDS = 3
