@@ -141,7 +141,7 @@ def room_reason(room: list, leaning: list):
         if r["high"]:
             return (f"room blocked: the top of part {r['part']} ({r['label']}) is "
                     f"{r['height']:.2f} m above the floor, out of a person's reach")
-        if r.get("low"):
+        if r["low"]:
             return (f"room blocked: the top of part {r['part']} ({r['label']}) is "
                     f"{r['height']:.2f} m above the floor, too low to sit on")
         if r["blocked"]:

@@ -204,16 +204,13 @@ def real_examples(models, label_models, cache=None) -> list:
     from .scenes import simulate
     from .train import make_example
 
+    cache = {} if cache is None else cache
     out = []
     for m in models:
         key = (m.source, m.name)
-        if cache is None or key not in cache:
+        if key not in cache:
             shape = labelled(m, label_models)
-            example = make_example(shape, m.cloud, simulate(shape, m.cloud))
-            if cache is None:
-                out.append(example)
-                continue
-            cache[key] = example
+            cache[key] = make_example(shape, m.cloud, simulate(shape, m.cloud))
         out.append(cache[key])
     return out
 

@@ -123,17 +123,22 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
     from .realcv import capped
     from .train import load_examples
 
-    examples, category = [], {}
+    rows = []  # every prepared shape, in the order its folder lists it
     for d in set_dirs:
-        d = Path(d)
-        report = read_json(d / "report.json")
-        category.update({r["id"]: r["category"] for r in report["imported"]})
-        examples += load_examples([d / "shapes"], [d / "points"], [d / "scenes"])
-    kept = capped(examples, per_category, seed, key=lambda e: category[e.id])
+        report = read_json(Path(d) / "report.json")
+        rows += [{"dir": Path(d), "id": r["id"], "category": r["category"]}
+                 for r in sorted(report["imported"], key=lambda r: f"{r['id']}.json")]
+    kept = capped(rows, per_category, seed, key=lambda r: r["category"])
+    loaded = {}  # only the drawn shapes are read
+    for d in dict.fromkeys(r["dir"] for r in kept):
+        ids = {r["id"] for r in kept if r["dir"] == d}
+        for e in load_examples([d / "shapes"], [d / "points"], [d / "scenes"], keep=ids):
+            loaded[d, e.id] = e
+    examples = [loaded[r["dir"], r["id"]] for r in kept]
     if log:
         counts = {}
-        for e in kept:
-            counts[category[e.id]] = counts.get(category[e.id], 0) + 1
-        log(f"{len(kept)} of {len(examples)} real training shapes (at most {per_category} per "
+        for r in kept:
+            counts[r["category"]] = counts.get(r["category"], 0) + 1
+        log(f"{len(kept)} of {len(rows)} real training shapes (at most {per_category} per "
             f"category): {dict(sorted(counts.items()))}")
-    return kept
+    return examples

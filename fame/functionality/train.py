@@ -306,7 +306,7 @@ def train_category(category, examples, log=None, relevance=None,
     return model
 
 
-def load_examples(shape_dirs, points_dirs, scene_dirs, log=None) -> list:
+def load_examples(shape_dirs, points_dirs, scene_dirs, log=None, keep=None) -> list:
     """Training examples from matching folders of shapes, points and scenes.
 
     Parameters
@@ -314,6 +314,8 @@ def load_examples(shape_dirs, points_dirs, scene_dirs, log=None) -> list:
     shape_dirs, points_dirs, scene_dirs : list of path
         Per library kind: the shapes (``ID.json``), their ``ID.points.ply`` and
         their ``ID.json`` scenes, in the same order.
+    keep : set of str, optional
+        Only the shapes of these ids (default all).
     """
     from pathlib import Path
 
@@ -324,6 +326,8 @@ def load_examples(shape_dirs, points_dirs, scene_dirs, log=None) -> list:
     examples = []
     for sdir, pdir, cdir in zip(shape_dirs, points_dirs, scene_dirs, strict=True):
         for path in sorted(Path(sdir).glob("*.json")):
+            if keep is not None and path.stem not in keep:
+                continue
             shape = load_shape(path)
             cloud = load_points(Path(pdir) / f"{path.stem}.points.ply")
             scene = read_json(Path(cdir) / f"{path.stem}.json", "scene")
