@@ -4,6 +4,7 @@ real headless Chromium (skipped, with the reason, where Chromium is not installe
 
 import base64
 import io
+import sys
 import time
 from pathlib import Path
 
@@ -13,6 +14,7 @@ from PIL import Image
 
 from fame.evolution.selections import read_constraints, read_selection
 from fame.studio import browser
+from fame.studio.runner import Runner
 from fame.studio.server import create_app
 from test_evolution_workflow import (REPO, copy_workdir, mtimes, read, snakemake,
                                      write_config)
@@ -490,3 +492,35 @@ def test_a_run_can_be_interrupted_and_run_again(project):
     status = runner.wait(timeout=600)
     assert status["state"] == "finished", "\n".join(status["tail"])
     assert (project / "results/gen2/ranked.json").is_file()
+
+
+class _Deaf(Runner):
+    """A runner whose "workflow" loses the first interrupt it gets, as Snakemake can when
+    the interrupt lands inside an event loop of its own, and writes its output only if it
+    is left to finish."""
+
+    SCRIPT = ("import signal, sys, time, pathlib\n"
+              "lost = []\n"
+              "signal.signal(signal.SIGINT, lambda *a: lost.append(1) if not lost "
+              "else sys.exit(130))\n"
+              "print('rule crossover:', flush=True)\n"
+              "time.sleep(15)\n"
+              "pathlib.Path(sys.argv[1]).write_text('done')\n")
+
+    def command(self, generation):
+        return [sys.executable, "-c", self.SCRIPT, str(self.workdir / "ranked.json")]
+
+
+def test_a_lost_interrupt_is_sent_again_until_the_run_stops(tmp_path):
+    runner = _Deaf(tmp_path, "results", tmp_path / "logs")
+    runner.start(2)
+    for _ in range(200):
+        if any("crossover" in line for line in runner.status()["tail"]):
+            break
+        time.sleep(0.05)
+    began = time.time()
+    assert runner.stop()
+    status = runner.wait(timeout=60)
+    assert status["state"] == "stopped" and status["returncode"] == 130
+    assert time.time() - began < 10  # the second interrupt, not SIGTERM after the grace
+    assert not (tmp_path / "ranked.json").exists()

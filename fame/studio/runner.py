@@ -17,6 +17,11 @@ from .folder import StudioError
 PROGRESS = re.compile(r"(\d+) of (\d+) steps? \(\d+%\) done")
 #: Lines of the log kept for the page.
 TAIL = 40
+#: What Snakemake prints once it has taken an interrupt and is stopping its jobs.
+STOPPING = "Terminating processes on user request"
+#: Seconds between interrupts while Snakemake has not yet said it is stopping: an interrupt
+#: that lands while Snakemake runs an event loop of its own, or waits on a solver, can be lost.
+RESEND = 2.0
 
 
 def generation_targets(results: str, generation: int) -> list:
@@ -113,6 +118,8 @@ class Runner:
                 log.flush()
                 with self._lock:
                     self._tail.append(line.rstrip("\n"))
+                    if STOPPING in line:
+                        self._state["acknowledged"] = True
                     match = PROGRESS.search(line)
                     if match:
                         done, total = map(int, match.groups())
@@ -122,6 +129,7 @@ class Runner:
                             self._state["progress"], done / max(total, 1)))
             code = process.wait()
         with self._lock:
+            self._state.pop("acknowledged", None)
             ended = ("stopped" if self._state.pop("stopping", False)
                      else "finished" if code == 0 else "failed")
             self._state.update(state=ended, returncode=code,
@@ -142,9 +150,10 @@ class Runner:
 
     def stop(self, grace: float = 20.0) -> bool:
         """Interrupt a run that is going, as Ctrl-C would: SIGINT to Snakemake and its jobs
-        (Snakemake removes their incomplete outputs), then SIGTERM and SIGKILL to whatever is
-        still running after ``grace`` seconds each. The run ends as ``stopped``; returns
-        whether there was one."""
+        (Snakemake removes their incomplete outputs), again every :data:`RESEND` seconds
+        until Snakemake says it is stopping (an interrupt can be lost), then SIGTERM and
+        SIGKILL to whatever is still running after ``grace`` seconds each. The run ends as
+        ``stopped``; returns whether there was one."""
         import signal
 
         process = self._process
@@ -152,17 +161,34 @@ class Runner:
             return False
         with self._lock:
             self._state["stopping"] = True
-        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
-            try:
-                os.killpg(process.pid, sig)
-            except ProcessLookupError:
+            self._state.pop("acknowledged", None)
+        if self._signal(process, signal.SIGINT):
+            end = time.time() + grace
+            while process.poll() is None and time.time() < end:
+                try:
+                    process.wait(min(RESEND, max(end - time.time(), 0.01)))
+                except subprocess.TimeoutExpired:
+                    with self._lock:
+                        heard = self._state.get("acknowledged", False)
+                    if not heard and not self._signal(process, signal.SIGINT):
+                        break
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            if process.poll() is not None or not self._signal(process, sig):
                 break
             try:
                 process.wait(grace)
-                break
             except subprocess.TimeoutExpired:
                 continue
         return True
+
+    @staticmethod
+    def _signal(process, sig) -> bool:
+        """Send ``sig`` to the run's process group; whether it was still there."""
+        try:
+            os.killpg(process.pid, sig)
+            return True
+        except ProcessLookupError:
+            return False
 
     def wait(self, timeout: float | None = None) -> dict:
         """Block until the current run ends (for scripts and tests); its final status."""
