@@ -85,17 +85,20 @@ def cmd_diverse(args):
 def cmd_import(args):
     from .importer import import_tree
 
-    models = None
+    models = bank = None
     if args.models is not None:
         from .functionality.predict import categorise
+        from .functionality.recognition import load_bank
         from .functionality.scoring import load_models
 
         models = load_models(args.models)  # before any import: a bad folder writes nothing
+        if (Path(args.models) / "recognition.npz").is_file():
+            bank = load_bank(Path(args.models) / "recognition.npz")
     written, errors = import_tree(args.source, args.output, shape_id=args.id,
                                   category=args.category, labels_file=args.labels,
                                   up_axis=args.up)
     for path in written:
-        guess = None if models is None else categorise(path, models)
+        guess = None if models is None else categorise(path, models, bank)
         print(path if guess is None else
               f"{path} (category predicted: {guess['category']}, margin {guess['margin']})")
     for err in errors:
@@ -415,7 +418,9 @@ def parser() -> argparse.ArgumentParser:
                         "detects it")
     s.add_argument("--models", default=None,
                    help="folder of CATEGORY.npz: a shape whose source names no category gets "
-                        "the models' top-1, recorded in meta.category_prediction")
+                        "the category the models name, with the vote of the folder's "
+                        "recognition.npz where it has one, recorded in "
+                        "meta.category_prediction")
     s.set_defaults(func=cmd_import)
 
     s = sub.add_parser("preprocess", help="points, contacts and part groups of one shape")

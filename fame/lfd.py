@@ -738,6 +738,12 @@ def _stack(descriptors) -> np.ndarray:
     return np.stack(arrays) if arrays else np.zeros((0, LIGHT_FIELDS, VIEWS, feature_count()), np.float32)
 
 
+def distances_from(query, others) -> np.ndarray:
+    """LFD distances from one descriptor to each of ``others`` (a list or a stacked array)."""
+    others = others if isinstance(others, np.ndarray) and others.ndim == 4 else _stack(others)
+    return _distances_from(_check_descriptor(query), others)
+
+
 def distance(a, b) -> float:
     """LFD distance between two descriptors.
 

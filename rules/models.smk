@@ -94,6 +94,32 @@ rule model_real:
         "../scripts/model.py"
 
 
+# The light field descriptors of the models' training shapes: the second opinion of the
+# recognition route that names an import's category (fame.functionality.recognition).
+rule recognition_bank:
+    input:
+        shapes=expand("results/library/{kind}", kind=config["library"]["kinds"]),
+        lfd=expand("results/lfd/library/{kind}", kind=config["library"]["kinds"]),
+        real=lambda wc: expand("results/real_shapes/{dataset}", dataset=REAL["sets"])
+        if wc.models == "models_real" else [],
+    output:
+        "results/{models}/recognition.npz",
+    wildcard_constraints:
+        models="models|models_real",
+    params:
+        per_category=REAL["per_category"],
+        seed=REAL["seed"],
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    log:
+        "logs/recognition_bank_{models}.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/recognition_bank.py"
+
+
 rule normalization:
     input:
         expand("results/{{models}}/{category}.json", category=MODEL_CATEGORIES),
@@ -115,6 +141,7 @@ rule normalization:
 rule evaluate_models:
     input:
         models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
+        bank="results/models/recognition.npz",
     output:
         report="results/models/evaluation.json",
         confusion=report("results/models/confusion.png", caption="../report/confusion.rst",

@@ -15,11 +15,14 @@ def job(smk, log):
     log(f"imported {entry['path']} as {entry['id']}")
     if "models" in smk.input.keys():  # the source names no category: the models predict one
         from fame.functionality.predict import categorise
+        from fame.functionality.recognition import load_bank
         from fame.functionality.scoring import load_models
 
-        guess = categorise(out, load_models(Path(smk.input.models[0]).parent))
+        guess = categorise(out, load_models(Path(smk.input.models[0]).parent),
+                           load_bank(smk.input.bank))
         if guess is not None:
-            log(f"category predicted: {guess['category']} (margin {guess['margin']})")
+            log(f"category predicted: {guess['category']} (margin {guess['margin']}; "
+                f"the models alone: {guess['models_category']})")
 
 
 run(snakemake, job)  # noqa: F821

@@ -212,3 +212,50 @@ def test_the_workflows_default_cap_is_the_cross_validated_one():
                              "config.schema.yaml").read_text())
     real = schema["properties"]["models"]["properties"]["real"]["properties"]
     assert real["per_category"]["default"] == REAL_PER_CATEGORY
+
+
+def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored_model(
+        trained, fake_real, monkeypatch):
+    from fame import lfd
+    from fame.functionality import realcv, recognition
+
+    bank = ([lfd.descriptor(shape) for shape, _, _ in trained["items"]],
+            [shape.categories[0] for shape, _, _ in trained["items"]])
+    seen = []
+    original = recognition.choose_route
+
+    def spy(rows, grid=recognition.ROUTE_GRID):
+        seen.append({f"{r['source']}/{r['model']}" for r in rows})
+        assert all(len(r["neighbours"]) == recognition.NEIGHBOURS for r in rows)
+        return original(rows, grid)
+
+    monkeypatch.setattr(recognition, "choose_route", spy)
+    result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
+                               per_category=2, upright=False, workers=0, bank=bank)
+    assert len(seen) == 2 and result["all"]["models"] == 12
+    for fold, inner in zip(result["folds"], seen):
+        assert not inner & set(fold["test"])  # chosen on the fold's training models alone
+        assert tuple(fold["chosen_route"]) in recognition.ROUTE_GRID
+    for r in result["rows"]:
+        k, beta = result["folds"][r["fold"]]["chosen_route"]
+        assert r["named"] == recognition.named(r["scores"], r["neighbours"], k, beta)
+        assert r["named_strict"] == (r["named"] == r["category"])
+    assert 0 <= result["all"]["named_strict"] <= result["all"]["named_accepted"] <= 1
+
+
+def test_the_route_adds_the_neighbours_vote_to_the_models_scores():
+    from fame.functionality.recognition import choose_route, named, route_scores
+
+    scores = {"chair": 0.6, "stool": 0.7, "table": 0.1}
+    near = ["chair", "chair", "stool", "table", "table"]
+    assert named(scores, near, 0, 0.0) == "stool"  # the models alone
+    assert route_scores(scores, near, 3, 0.3) == pytest.approx(
+        {"chair": 0.8, "stool": 0.8, "table": 0.1})
+    assert named(scores, near, 3, 0.3) == "chair"  # a tie goes to the first name
+    assert named(scores, near, 3, 0.6) == "chair"
+    rows = [{"source": "a", "category": "chair", "scores": scores, "neighbours": near},
+            {"source": "b", "category": "stool", "scores": {"chair": 0.2, "stool": 0.5},
+             "neighbours": ["stool"] * 5}]
+    best, tried = choose_route(rows, ((0, 0.0), (3, 0.6), (5, 1.0)))
+    assert tried == {"0,0.0": 0.5, "3,0.6": 1.0, "5,1.0": 1.0}
+    assert best == (3, 0.6)  # of two as good, the first

@@ -183,3 +183,34 @@ def test_fame_import_with_models_predicts_the_category(trained, tmp_path, capsys
     assert saved.meta["category_prediction"]["category"] == saved.categories[0] == "chair"
     assert "category predicted: chair" in out
 
+
+
+def test_with_a_descriptor_bank_the_route_names_the_category_and_says_why(trained, tmp_path):
+    from fame import lfd
+    from fame.functionality.recognition import load_bank, named, save_bank
+    from fame.library import generate
+
+    rows = [(lfd.descriptor(s), s.categories[0], s.id) for s, _, _ in trained["items"]]
+    save_bank(tmp_path / "recognition.npz", rows)
+    bank = load_bank(tmp_path / "recognition.npz")
+    assert bank[1] == [r[1] for r in rows] and bank[0].shape == (len(rows), *rows[0][0].shape)
+    shape = generate("cart", 1, 0)  # a held-out cart
+    shape.categories = []
+    guess = predict_category(shape, trained["models"], bank, route=(3, 0.3))
+    alone = predict_category(shape, trained["models"])
+    assert guess["route"] == {"k": 3, "beta": 0.3} and len(guess["neighbours"]) == 3
+    assert guess["models_category"] == alone["category"] and guess["scores"] == alone["scores"]
+    assert guess["category"] == named(guess["scores"], guess["neighbours"], 3, 0.3) == "cart"
+    assert guess["neighbours"].count("cart") >= 2  # its nearest training shapes are carts
+    # beta 0: the models alone
+    assert predict_category(shape, trained["models"], bank, (3, 0.0))["category"] == \
+        alone["category"]
+
+
+def test_a_broken_bank_is_one_clear_error(tmp_path):
+    from fame.errors import FameError
+    from fame.functionality.recognition import load_bank
+
+    (tmp_path / "recognition.npz").write_bytes(b"not an archive")
+    with pytest.raises(FameError, match="not a recognition bank"):
+        load_bank(tmp_path / "recognition.npz")

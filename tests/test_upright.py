@@ -213,3 +213,32 @@ def test_ikea_models_are_measured(tmp_path):
     assert len(rows) == 12
     assert {r["true_up"] for r in rows} == set(CANDIDATES)
     assert all(r["found_up"] in CANDIDATES and 0 <= r["confidence"] <= 1 for r in rows)
+
+
+def _box_panels(width=0.8, depth=0.4, height=0.5, t=0.02, shelf=True) -> list:
+    """An open-fronted cabinet of boards (top, bottom, two sides, back and a middle shelf):
+    the same upside down."""
+    def board(lo, hi):
+        box = trimesh.creation.box(extents=np.subtract(hi, lo))
+        box.apply_translation(np.add(lo, hi) / 2)
+        return box
+
+    w, d, h = width / 2, depth / 2, height
+    return [board((-w, -d, h - t), (w, d, h)), board((-w, -d, 0), (w, d, t)),
+            board((-w, -d, 0), (-w + t, d, h)), board((w - t, -d, 0), (w, d, h)),
+            board((-w, d - t, 0), (w, d, h))] + (
+        [board((-w, -d, h / 2 - t / 2), (w, d, h / 2 + t / 2))] if shelf else [])
+
+
+def test_a_shape_stands_the_same_on_its_top_only_when_it_is_symmetric():
+    from fame.importer.upright_fit import standing_equivalents
+
+    same = dict(zip(CANDIDATES, standing_equivalents(_box_panels())))
+    assert same == {"z": True, "-z": True, "y": False, "-y": False, "x": False, "-x": False}
+    # a cube without its shelf stands the same on a side, but not on its open front (y)
+    cube = dict(zip(CANDIDATES, standing_equivalents(_box_panels(0.5, 0.5, 0.5, shelf=False))))
+    assert cube["x"] and cube["-x"] and not cube["y"] and not cube["-y"]
+    shelved = dict(zip(CANDIDATES, standing_equivalents(_box_panels(0.5, 0.5, 0.5))))
+    assert shelved["-z"] and not shelved["x"]  # its shelf would stand on edge
+    for kind in ("chair", "table", "cart"):
+        assert standing_equivalents(library_meshes(kind)).tolist() == [True] + [False] * 5, kind

@@ -35,7 +35,8 @@ def workdir(tmp_path):
     config = yaml.safe_load((REPO / "config.yaml").read_text())
     config["library"].update(kinds=["chair", "table"], count=2)
     config["parents"] = str(parents)
-    config["inputs"] = [{"id": "imported", "path": str(parts), "category": "chair"}]
+    config["inputs"] = [{"id": "imported", "path": str(parts), "category": "chair"},
+                        {"id": "unnamed", "path": str(parts)}]  # named by recognition
     config["preprocess"]["contact_samples"] = 5000
     config["models"] = {"heldout_seed": 1, "heldout_count": 2, "real_data": False}
     recipes = {"hybrids": [{"id": "chair_table", "a": "chair_a", "parts_a": [0, 1, 2, 3, 4, 5],
@@ -61,8 +62,14 @@ def test_workflow_runs_and_resumes(workdir):
         assert groups["groups"], sid
         assert (res / "shapes" / f"{sid}.points.ply").stat().st_size > 2048 * 28
     assert len(load_shape(res / "shapes" / "imported.json").parts) == 6
+    guess = load_shape(res / "shapes" / "unnamed.json").meta["category_prediction"]
+    assert guess["category"] in ("chair", "table") and guess["models_category"] in guess["scores"]
+    assert 0 < len(guess["neighbours"]) <= guess["route"]["k"]
+    assert set(guess["neighbours"]) <= {"chair", "table"}  # the library's shapes, by descriptor
     evaluation = json.loads((res / "models" / "evaluation.json").read_text())
     assert set(evaluation["auc"]) == {"chair", "table"} and evaluation["ikea_top1"] is None
+    assert 0 <= evaluation["named_top1"] <= 1
+    assert evaluation["route"] == list(guess["route"].values())
     assert (res / "models" / "chair.npz").exists() and (res / "models" / "confusion.png").exists()
     scene = json.loads((res / "scenes" / "chair" / "chair_0000.json").read_text())
     assert {"sitting", "support"} <= {it["type"] for it in scene["interactions"]}

@@ -219,21 +219,28 @@ def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> di
             f"{prefix}cv_weights": chosen}
 
 
-def heldout(models, seed=1, count=10, log=None) -> dict:
+def heldout(models, seed=1, count=10, log=None, bank=None) -> dict:
     """Top-1, per-category AUC, label accuracy and the confusion on held-out shapes.
 
     ``label_errors`` counts the wrongly labelled parts by category, part name,
-    true and predicted label, the most common first.
+    true and predicted label, the most common first. With the models' descriptor
+    ``bank`` (:func:`fame.functionality.recognition.load_bank`), ``named_top1`` is the
+    share the recognition route names right (:data:`~fame.functionality.recognition.ROUTE`).
     """
     from ..library import generate
+    from .recognition import ROUTE, named, neighbours
 
     cats = [c for c in CATEGORIES if c in models]
-    rows, label_ok, label_n, errors = [], 0, 0, {}
+    rows, label_ok, label_n, errors, hits = [], 0, 0, {}, []
     for c in cats:
         for i in range(count):
             shape = generate(c, seed, i)
             props = ShapeProperties.of_shape(shape)
             scores = all_scores(models, props)
+            if bank is not None:
+                from ..lfd import descriptor
+
+                hits.append(named(scores, neighbours(descriptor(shape), bank), *ROUTE) == c)
             labels = label_parts(models[c], props, shape.parts)["labels"]
             for p in shape.parts:
                 truth = p.label if p.label in models[c].patch_types else None
@@ -250,7 +257,8 @@ def heldout(models, seed=1, count=10, log=None) -> dict:
         confusion[c][top1(s)] += 1
     auc = {c: roc_auc([s[c][0] for k, s in rows if k == c], [s[c][0] for k, s in rows if k != c])
            for c in cats}
-    return {"top1": sum(top1(s) == c for c, s in rows) / len(rows),
+    named_top1 = {"named_top1": float(np.mean(hits)), "route": list(ROUTE)} if hits else {}
+    return {"top1": sum(top1(s) == c for c, s in rows) / len(rows), **named_top1,
             **margin_stats([margin(s, c) for c, s in rows]),
             **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
             **thesis_stats(models, rows), "top1_by_weight": top1_by_weight(models, rows),
@@ -544,7 +552,7 @@ def plot_distributions(models, png) -> None:
 
 
 def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data=True,
-                    log=None) -> dict:
+                    log=None, bank=None) -> dict:
     """The full evaluation; writes the two PNGs into ``out_dir`` when given.
 
     Parameters
@@ -553,10 +561,13 @@ def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data
         Held-out shapes per category, and their library seed.
     real_data : bool
         Evaluate on the IKEA models too (``ikea_top1`` is null otherwise).
+    bank : tuple, optional
+        The models' descriptor bank: the held-out shapes are also named by the
+        recognition route (:func:`heldout`).
     """
     from pathlib import Path
 
-    result = heldout(models, seed=seed, count=count, log=log)
+    result = heldout(models, seed=seed, count=count, log=log, bank=bank)
     result.update(hybrids(models))
     result.update(spaces(models, seed=seed, count=count))
     result.update(ikea(models, data) if real_data else no_ikea())

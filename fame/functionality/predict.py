@@ -1,43 +1,69 @@
 """The category of a shape that comes without one, predicted by the models.
 
 An imported shape whose source names no category (no ``category`` argument,
-no manifest word that ``data/category_map.yaml`` maps) takes the category with
-the highest normalised score (top-1), under recognition's weights
-(:data:`fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`). The shape records the guess in
-``meta["category_prediction"]``: ``source: "predicted"``, the category, the
-margin to the runner-up and every category's normalised score, so a user can
-see how sure it is and override it with ``category`` in the config.
+no manifest word that ``data/category_map.yaml`` maps) takes the category the
+recognition route names (:mod:`fame.functionality.recognition`): the models'
+normalised scores, under recognition's weights
+(:data:`fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`), plus the vote of
+its nearest training shapes by light field descriptor when the models come with
+a descriptor bank (``recognition.npz``); the models alone (top-1) otherwise.
+The shape records the guess in ``meta["category_prediction"]``: ``source:
+"predicted"``, the category, the margin to the runner-up, every category's
+normalised score, and with a bank the route, the neighbours' categories and
+what the models alone would name, so a user can see how sure it is and
+override it with ``category`` in the config.
 """
 
 from __future__ import annotations
 
 
-def predict_category(shape, models) -> dict:
-    """The top-1 category of a whole shape under ``models``.
+def predict_category(shape, models, bank=None, route=None) -> dict:
+    """The category of a whole shape under ``models`` (and a descriptor ``bank``).
 
     Parameters
     ----------
     shape : fame.shape.Shape
     models : dict
         ``{category: CategoryModel}`` (see :func:`fame.functionality.scoring.load_models`).
+    bank : tuple, optional
+        ``(descriptors, categories)`` of the models' training shapes
+        (:func:`fame.functionality.recognition.load_bank`).
+    route : tuple, optional
+        ``(k, beta)`` (default :data:`fame.functionality.recognition.ROUTE`).
 
     Returns
     -------
     dict
-        ``source`` ("predicted"), ``category``, ``margin`` (its normalised score
-        minus the runner-up's) and ``scores`` (normalised, per category).
+        ``source`` ("predicted"), ``category``, ``margin`` (its joint score minus the
+        runner-up's), ``scores`` (normalised, per category); with a bank also ``route``,
+        ``neighbours`` and ``models_category``.
     """
-    from .evaluation import all_scores, margin, top1
+    from .evaluation import all_scores, top1
     from .properties import ShapeProperties
+    from .recognition import ROUTE, named, neighbours, route_scores
 
     scores = all_scores(models, ShapeProperties.of_shape(shape))
-    best = top1(scores)
-    return {"source": "predicted", "category": best,
-            "margin": round(margin(scores, best), 4) if len(scores) > 1 else None,
-            "scores": {c: round(v[1], 4) for c, v in sorted(scores.items())}}
+    out = {"source": "predicted",
+           "scores": {c: round(v[1], 4) for c, v in sorted(scores.items())}}
+    if bank is None:
+        joint = {c: v[1] for c, v in scores.items()}
+        best = top1(scores)
+    else:
+        from ..lfd import descriptor
+
+        k, beta = ROUTE if route is None else route
+        near = neighbours(descriptor(shape), bank)
+        joint = route_scores(scores, near, k, beta)
+        best = named(scores, near, k, beta)
+        out.update(route={"k": k, "beta": beta}, neighbours=near[:k] if k else [],
+                   models_category=top1(scores))
+    others = [v for c, v in joint.items() if c != best]
+    out["category"] = best
+    out["margin"] = round(joint[best] - max(others), 4) if others else None
+    return out
 
 
-def categorise(json_path, models) -> dict | None:
+def categorise(json_path, models, bank=None) -> dict | None:
     """Give the shape at ``json_path`` its predicted category if it has none.
 
     The shape file is rewritten atomically with ``categories = [predicted]``
@@ -55,7 +81,7 @@ def categorise(json_path, models) -> dict | None:
     shape = load_shape(json_path)
     if shape.categories:
         return None
-    guess = predict_category(shape, models)
+    guess = predict_category(shape, models, bank)
     shape.categories = [guess["category"]]
     shape.meta["category_prediction"] = guess
     save_shape(shape, json_path)

@@ -97,6 +97,28 @@ class RealModel:
 
         return model_features(self.folder)
 
+    @cached_property
+    def lfd(self):
+        """Its light field descriptor (:func:`fame.lfd.descriptor` of the imported shape)."""
+        from ..lfd import descriptor
+        from ..shape import load_shape
+
+        return descriptor(load_shape(self.path))
+
+    @cached_property
+    def standing(self):
+        """The candidate ups that stand it as its true up does
+        (:func:`fame.importer.upright_fit.standing_equivalents` of its meshes turned up)."""
+        from ..importer import parse_up_axis, prepare_part, read_source
+        from ..importer.normalise import UP_ROTATIONS
+        from ..importer.upright_fit import standing_equivalents, to_z_up
+
+        parts, _, manifest = read_source(self.folder)
+        meshes = [prepare_part(p) for p in parts]
+        axis = parse_up_axis(manifest.get("up_axis", "z"))
+        return standing_equivalents(meshes if axis == "z" else
+                                    to_z_up(meshes, UP_ROTATIONS[axis]))
+
 
 def import_real(sets, work, root=None, log=None):
     """Import every model of the real data sets into ``work/SET/``.
@@ -156,28 +178,41 @@ def upright_fold(library, train, test) -> list:
     ----------
     library : numpy.ndarray
         ``(n, 6, k)`` upright features of the library's training shapes.
-    train, test : list of tuple
+    train : list of tuple
         :func:`fame.importer.upright_fit.model_features` of the fold's real training
-        and test models.
+        models.
+    test : list of RealModel
+        The fold's scored models.
 
     Returns
     -------
     list of dict
         Per test model: ``as_stored`` (the stored up found), ``turned`` (the share
-        of its six turns whose up is found).
+        of its six turns whose up is found), and the same up to the shape's own
+        symmetry, ``as_stored_same`` and ``turned_same`` (a found up that stands the
+        shape just as its true up does counts: :attr:`RealModel.standing`).
     """
-    from ..importer.upright import candidate_scores
-    from ..importer.upright_fit import best_penalty, cross_validate, fit_model, turned_cases
+    from ..importer.upright import CANDIDATES, candidate_scores
+    from ..importer.upright_fit import (best_penalty, cross_validate, fit_model,
+                                        turn_permutation, turned_cases)
 
     features = np.concatenate([library, np.stack([u for _, _, u in train])]) if train \
         else library
     detector = fit_model(features, best_penalty(cross_validate(features)))
+    # a shape stored (or turned) with true up CANDIDATES[k]: its candidate j is the upright
+    # shape's candidate turns_of[k][j]
+    turns_of = [turn_permutation(c) for c in CANDIDATES]
     out = []
-    for stored, truth, upright in test:
+    for model in test:
+        stored, truth, upright = model.upright
         found = int(np.argmax(candidate_scores(stored[None], detector)[0]))
         cases, turns = turned_cases(upright[None])
-        hits = np.argmax(candidate_scores(cases, detector), axis=1) == turns
-        out.append({"as_stored": found == truth, "turned": round(float(hits.mean()), 4)})
+        picked = np.argmax(candidate_scores(cases, detector), axis=1)
+        row = {"as_stored": found == truth, "turned": round(float((picked == turns).mean()), 4)}
+        same = [bool(model.standing[turns_of[truth][found]])] + [
+            bool(model.standing[turns_of[t][p]]) for p, t in zip(picked, turns)]
+        row.update(as_stored_same=same[0], turned_same=round(float(np.mean(same[1:])), 4))
+        out.append(row)
     return out
 
 
@@ -230,6 +265,26 @@ def library_examples(results, log=None) -> list:
                          [results / "scenes" / k for k in kinds], log)
 
 
+def library_bank(results, log=None) -> tuple:
+    """Light field descriptors and categories of the library's training shapes that have a
+    category (:func:`fame.functionality.recognition.bank_rows` of ``results``)."""
+    from .recognition import bank_rows
+
+    kinds = sorted(p.name for p in Path(results, "library").iterdir() if p.is_dir())
+    rows = bank_rows([Path(results, "library", k) for k in kinds],
+                     [Path(results, "lfd", "library", k) for k in kinds])
+    if log:
+        log(f"recognition: {len(rows)} library shapes in the descriptor bank")
+    return [r[0] for r in rows], [r[1] for r in rows]
+
+
+def bank_of(library_bank_, models) -> tuple:
+    """The descriptor bank of the library's shapes and of real ``models``, stacked."""
+    descriptors, categories = library_bank_
+    return (np.stack(list(descriptors) + [m.lfd for m in models]),
+            list(categories) + [m.category for m in models])
+
+
 def capped(models, per_category: int, seed: int, key=None) -> list:
     """At most ``per_category`` of ``models`` per category, drawn with ``seed``.
 
@@ -271,8 +326,14 @@ def train_models(examples, categories, workers=2) -> dict:
             return dict(f.result() for f in done)
 
 
-def score_real(models, model: RealModel, accept) -> dict:
-    """One real model's recognition under ``models``, and its part labels against truth."""
+def score_real(models, model: RealModel, accept, bank=None) -> dict:
+    """One real model's recognition under ``models``, and its part labels against truth.
+
+    With a descriptor ``bank`` (:func:`bank_of`) the row also lists the categories of its
+    nearest training shapes (``neighbours``, :func:`fame.functionality.recognition.neighbours`).
+    """
+    from .recognition import neighbours
+
     from ..shape import load_shape
     from .evaluation import all_scores, margin, top1
     from .scoring import label_parts
@@ -284,7 +345,10 @@ def score_real(models, model: RealModel, accept) -> dict:
     row = {"source": model.source, "model": model.name, "group": model.group,
            "category": model.category, "predicted": best, "strict": best == model.category,
            "accepted": best == model.category or best in accept.get(model.category, ()),
-           "margin": round(margin(scores, model.category), 4)}
+           "margin": round(margin(scores, model.category), 4),
+           "scores": {c: round(float(v[1]), 4) for c, v in sorted(scores.items())}}
+    if bank is not None:
+        row["neighbours"] = neighbours(model.lfd, bank)
     if model.truth:
         labels = label_parts(models[model.category], props, shape.parts)["labels"]
         row["part_labels"] = [int(labels[p.id] == p.label) for p in shape.parts]
@@ -301,9 +365,13 @@ def objective(rows) -> float:
 
 
 def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed=0,
-               workers=2, cache=None, log=None) -> tuple:
+               workers=2, cache=None, log=None, bank=None) -> tuple:
     """The cap on real training shapes per category, chosen by grouped cross-validation
     on ``models`` alone (an outer fold's training models: its test models are not seen).
+
+    ``bank``, the library's descriptor bank (:func:`library_bank`), adds each inner
+    row's nearest training shapes (the library's and the inner fold's), for the choice
+    of the recognition route (:func:`fame.functionality.recognition.choose_route`).
 
     Returns
     -------
@@ -311,6 +379,8 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
         The choice of ``choices`` with the highest :func:`objective` (the smaller on a tie).
     scores : dict
         Choice -> objective.
+    rows : list of dict
+        The inner rows (:func:`score_real`) of ``best``.
     """
     from ..datasets import grouped_folds
     from .evaluation import accepted_categories
@@ -318,7 +388,7 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
     accept = accepted_categories()
     categories = sorted(library_models)
     fold_of = grouped_folds([m.group for m in models], folds, seed)
-    trained, scores = {}, {}
+    trained, scores, inner = {}, {}, {}
     for cap in choices:
         rows = []
         for k in range(folds):
@@ -327,14 +397,15 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
             if key not in trained:  # a cap above every category's count draws the same set
                 trained[key] = train_models(
                     library + real_examples(train, library_models, cache), categories, workers)
-            rows += [score_real(trained[key], m, accept)
+            fold_bank = bank_of(bank, train) if bank is not None else None
+            rows += [score_real(trained[key], m, accept, fold_bank)
                      for m, f in zip(models, fold_of) if f == k]
-        scores[cap] = round(objective(rows), 4)
+        scores[cap], inner[cap] = round(objective(rows), 4), rows
         if log:
             log(f"  inner cross-validation, at most {cap} real shapes per category: "
                 f"{scores[cap]}")
     best = max(choices, key=lambda c: (scores[c], -c))
-    return best, scores
+    return best, scores, inner[best]
 
 
 def summary(rows) -> dict:
@@ -346,9 +417,12 @@ def summary(rows) -> dict:
            "top1_strict": round(float(np.mean([r["strict"] for r in rows])), 4),
            "top1_accepted": round(float(np.mean([r["accepted"] for r in rows])), 4),
            "margin_median": round(float(np.median([r["margin"] for r in rows])), 4)}
+    if all("named" in r for r in rows):
+        out["named_strict"] = round(float(np.mean([r["named_strict"] for r in rows])), 4)
+        out["named_accepted"] = round(float(np.mean([r["named_accepted"] for r in rows])), 4)
     if all("as_stored" in r for r in rows):
-        out["upright_as_stored"] = round(float(np.mean([r["as_stored"] for r in rows])), 4)
-        out["upright_turned"] = round(float(np.mean([r["turned"] for r in rows])), 4)
+        for key in ("as_stored", "turned", "as_stored_same", "turned_same"):
+            out[f"upright_{key}"] = round(float(np.mean([r[key] for r in rows])), 4)
     if parts:
         out["part_label_accuracy"] = round(float(np.mean(parts)), 4)
         out["part_labels"] = len(parts)
@@ -357,7 +431,7 @@ def summary(rows) -> dict:
 
 def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
                    per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None,
-                   relabel=0) -> dict:
+                   relabel=0, route=True) -> dict:
     """Grouped ``folds``-fold cross-validation of the category models on the real sets.
 
     Parameters
@@ -384,6 +458,9 @@ def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
     relabel : int
         Rounds of re-labelling the real training shapes with the fold's models
         (:func:`grouped_cv`).
+    route : bool
+        Also measure the recognition route, its ``(k, beta)`` chosen inside each fold
+        (:func:`grouped_cv`; it runs the inner cross-validation even for one cap).
 
     Returns
     -------
@@ -393,22 +470,28 @@ def cross_validate(results="results", folds=5, seed=0, sets=None, root=None,
     from .scoring import load_models
 
     library_models = load_models(Path(results) / "models")
+    bank = library_bank(results, log) if route else None
     return grouped_cv(library_examples(results, log), library_models, folds, seed, sets, root,
-                      per_category, upright, workers, log, relabel)
+                      per_category, upright, workers, log, relabel, bank)
 
 
 def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                per_category=REAL_PER_CATEGORY, upright=True, workers=2, log=None,
-               relabel=0) -> dict:
+               relabel=0, bank=None) -> dict:
     """:func:`cross_validate` from the library's training ``examples`` and its models.
 
     ``relabel`` rounds re-predict the labels of the fold's real training shapes without
     truth with the models the fold has just learned, and learn again (0: the labels of
-    the library-only models).
+    the library-only models). ``bank``, the library's descriptor bank
+    (:func:`library_bank`), also measures the recognition route
+    (:mod:`fame.functionality.recognition`): each fold chooses its ``(k, beta)`` on the
+    inner cross-validation's rows of its training models and names its scored models
+    with it (``named``, ``named_strict``, ``named_accepted``).
     """
     from ..datasets import REAL_SETS, grouped_folds, real_set_models
     from ..importer.upright_fit import library_features
     from .evaluation import accepted_categories
+    from .recognition import choose_route, named
 
     sets = [s for s in (sets or REAL_SETS) if real_set_models(s, root)]
     if not sets:
@@ -427,12 +510,19 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
             outer = [m for m, f in zip(models, fold_of) if f != k]
             chosen = {}
             cap = choices[0]
-            if len(choices) > 1:
+            if len(choices) > 1 or bank is not None:
                 if log:
-                    log(f"fold {k + 1}/{folds}: choosing the cap among {choices}")
-                cap, inner = choose_cap(library, library_models, outer, choices, seed=seed,
-                                        workers=workers, cache=cache, log=log)
-                chosen = {"chosen_per_category": cap, "inner_objective": inner}
+                    log(f"fold {k + 1}/{folds}: inner cross-validation of its training models")
+                cap, inner, inner_rows = choose_cap(library, library_models, outer, choices,
+                                                    seed=seed, workers=workers, cache=cache,
+                                                    log=log, bank=bank)
+                if len(choices) > 1:
+                    chosen = {"chosen_per_category": cap, "inner_objective": inner}
+                if bank is not None:
+                    route, tried = choose_route(inner_rows)
+                    chosen.update(chosen_route=list(route), inner_route_objective=tried)
+                    if log:
+                        log(f"  recognition route chosen: k {route[0]}, beta {route[1]}")
             train = capped(outer, cap, seed)
             test = [m for m, f in zip(models, fold_of) if f == k]
             plan.append({"fold": k, **chosen, "train": [f"{m.source}/{m.name}" for m in train],
@@ -442,14 +532,21 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
             for _ in range(relabel):
                 trained = train_models(library + real_examples(train, trained), categories,
                                        workers)
-            found = upright_fold(up_library, [m.upright for m in train],
-                                 [m.upright for m in test]) if upright else [{}] * len(test)
+            found = upright_fold(up_library, [m.upright for m in train], test) if upright \
+                else [{}] * len(test)
+            fold_bank = bank_of(bank, train) if bank is not None else None
             for m, u in zip(test, found):
-                rows.append({**score_real(trained, m, accept), **u, "fold": k})
+                row = {**score_real(trained, m, accept, fold_bank), **u, "fold": k}
+                if fold_bank is not None:
+                    row["named"] = named(row["scores"], row["neighbours"], *route)
+                    row["named_strict"] = row["named"] == m.category
+                    row["named_accepted"] = row["named_strict"] or \
+                        row["named"] in accept.get(m.category, ())
+                rows.append(row)
             if log:
                 s = summary(rows[-len(test):]) if test else {}
                 log(f"fold {k + 1}/{folds}: {len(train)} real training shapes, {len(test)} "
-                    f"scored, top-1 strict {s.get('top1_strict')}")
+                    f"scored, top-1 strict {s.get('top1_strict')}, named {s.get('named_strict')}")
     return {**report(rows, baseline, skipped, plan, per_category), "relabel": relabel}
 
 

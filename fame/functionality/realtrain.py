@@ -109,8 +109,29 @@ def prepare_real_set(name, out, library_models, root=None, held_out=(), log=prin
     return report
 
 
+def drawn_real(set_dirs, per_category: int, seed: int = 0) -> list:
+    """The prepared real shapes the models learn from: at most ``per_category`` per
+    category, drawn with ``seed`` over all sets together, from the sets' reports.
+
+    Returns
+    -------
+    list of dict
+        ``dir`` (the set's folder), ``id`` and ``category`` of each drawn shape.
+    """
+    from ..schemas import read_json
+    from .realcv import capped
+
+    rows = []  # every prepared shape, in the order its folder lists it
+    for d in set_dirs:
+        report = read_json(Path(d) / "report.json")
+        rows += [{"dir": Path(d), "id": r["id"], "category": r["category"]}
+                 for r in sorted(report["imported"], key=lambda r: f"{r['id']}.json")]
+    return capped(rows, per_category, seed, key=lambda r: r["category"])
+
+
 def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None) -> list:
-    """Training examples of prepared real sets, at most ``per_category`` per category.
+    """Training examples of prepared real sets, at most ``per_category`` per category
+    (:func:`drawn_real`).
 
     Parameters
     ----------
@@ -119,16 +140,9 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
     per_category : int
         Most real shapes per category (drawn with ``seed``, over all sets together).
     """
-    from ..schemas import read_json
-    from .realcv import capped
     from .train import load_examples
 
-    rows = []  # every prepared shape, in the order its folder lists it
-    for d in set_dirs:
-        report = read_json(Path(d) / "report.json")
-        rows += [{"dir": Path(d), "id": r["id"], "category": r["category"]}
-                 for r in sorted(report["imported"], key=lambda r: f"{r['id']}.json")]
-    kept = capped(rows, per_category, seed, key=lambda r: r["category"])
+    kept = drawn_real(set_dirs, per_category, seed)
     loaded = {}  # only the drawn shapes are read
     for d in dict.fromkeys(r["dir"] for r in kept):
         ids = {r["id"] for r in kept if r["dir"] == d}
@@ -139,6 +153,16 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
         counts = {}
         for r in kept:
             counts[r["category"]] = counts.get(r["category"], 0) + 1
-        log(f"{len(kept)} of {len(rows)} real training shapes (at most {per_category} per "
+        log(f"{len(kept)} real training shapes (at most {per_category} per "
             f"category): {dict(sorted(counts.items()))}")
     return examples
+
+
+def real_bank_rows(set_dirs, per_category: int, seed: int = 0) -> list:
+    """``(descriptor, category, id)`` of the drawn real shapes (:func:`drawn_real`), for the
+    recognition bank of the models that learn from them."""
+    from ..lfd import descriptor
+    from ..shape import load_shape
+
+    return [(descriptor(load_shape(r["dir"] / "shapes" / f"{r['id']}.json")), r["category"],
+             r["id"]) for r in drawn_real(set_dirs, per_category, seed)]

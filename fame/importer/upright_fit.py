@@ -328,3 +328,79 @@ def write_weights(data: dict, path=None):
     write_json(path, data)
     return path
 
+
+
+#: Surface samples of each of the two draws that :func:`standing_equivalents` compares.
+SAME_SAMPLES = 6000
+
+#: A candidate stands a shape as its true up does when the two turned shapes are no
+#: farther apart than this many times two draws of the same surface are.
+SAME_RATIO = 1.5
+
+#: Largest difference of the boxes' sides (a share of the diagonal) of two standings that can
+#: be the same.
+SAME_BOX = 0.03
+
+
+def _horizontal_maps() -> list:
+    """The eight turns and mirrors of the ground plane that keep the up axis (3x3 each)."""
+    turns = [np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+             for a in np.arange(4) * np.pi / 2]
+    mirror = np.diag([-1.0, 1.0, 1.0])
+    return [np.round(t) for t in turns] + [np.round(t) @ mirror for t in turns]
+
+
+def _chamfer(a, b) -> float:
+    """Mean of the two mean nearest-neighbour distances between point sets ``a`` and ``b``."""
+    from scipy.spatial import cKDTree
+
+    return 0.5 * (cKDTree(b).query(a)[0].mean() + cKDTree(a).query(b)[0].mean())
+
+
+def standing_equivalents(meshes, seed: int = 0) -> np.ndarray:
+    """Which candidate ups stand the upright shape ``meshes`` just as +Z does.
+
+    A shape symmetric between its top and its bottom (a cube bookcase) stands
+    the same on either: turned to such a candidate it is the upright shape again,
+    up to a turn or a mirror about the vertical. Two independent draws of
+    :data:`SAME_SAMPLES` surface points are compared: candidate ``c`` is
+    equivalent when the first draw turned to ``c`` (and centred on its box) lies
+    within :data:`SAME_RATIO` times the two upright draws' distance of the second,
+    under the best of the eight ground-plane maps.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(6,)`` bool in :data:`CANDIDATES` order; ``z`` is always true.
+    """
+    import trimesh
+
+    mesh = trimesh.util.concatenate(list(meshes))
+    rng = np.random.default_rng(seed)
+    draws = []
+    for _ in range(2):
+        points, _ = trimesh.sample.sample_surface(mesh, SAME_SAMPLES, seed=rng.integers(2**31))
+        draws.append(np.asarray(points, float))
+    a, b = draws
+
+    def centred(p):
+        return p - 0.5 * (p.min(axis=0) + p.max(axis=0))
+
+    def extents(p):  # height, then the two ground extents in order
+        e = p.max(axis=0) - p.min(axis=0)
+        return np.r_[e[2], np.sort(e[:2])]
+
+    b = centred(b)
+    size, diag = extents(b), float(np.linalg.norm(b.max(axis=0) - b.min(axis=0)))
+    base = None
+    out = np.zeros(len(CANDIDATES), bool)
+    for k, c in enumerate(CANDIDATES):
+        if c == "z":
+            out[k] = True
+            continue
+        turned = centred(a @ UP_ROTATIONS[c].T)
+        if np.abs(extents(turned) - size).max() > SAME_BOX * diag:  # another box: not the same
+            continue
+        base = _chamfer(centred(a), b) if base is None else base
+        out[k] = any(_chamfer(turned @ m.T, b) <= SAME_RATIO * base for m in _horizontal_maps())
+    return out
