@@ -92,8 +92,8 @@ def cmd_import(args):
         from .functionality.scoring import load_models
 
         models = load_models(args.models)  # before any import: a bad folder writes nothing
-        if (Path(args.models) / "recognition.npz").is_file():
-            bank = load_bank(Path(args.models) / "recognition.npz")
+        if (Path(args.models) / "recognition.bank").is_file():
+            bank = load_bank(Path(args.models) / "recognition.bank")
     written, errors = import_tree(args.source, args.output, shape_id=args.id,
                                   category=args.category, labels_file=args.labels,
                                   up_axis=args.up)
@@ -419,7 +419,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--models", default=None,
                    help="folder of CATEGORY.npz: a shape whose source names no category gets "
                         "the category the models name, with the vote of the folder's "
-                        "recognition.npz where it has one, recorded in "
+                        "recognition.bank where it has one, recorded in "
                         "meta.category_prediction")
     s.set_defaults(func=cmd_import)
 

@@ -54,7 +54,7 @@ def eval_contacts(data=None) -> dict:
 
 def eval_models(models_dir, out_dir=None, data=None, upright=True) -> dict:
     """Held-out, hybrid and IKEA evaluation of a folder of category models (and of the
-    recognition route, where the folder has its ``recognition.npz``).
+    recognition route, where the folder has its ``recognition.bank``).
 
     With ``upright``, the upright detector's accuracy (:func:`eval_upright`)
     comes along: ``upright_accuracy`` over every case, and per source
@@ -73,7 +73,7 @@ def eval_models(models_dir, out_dir=None, data=None, upright=True) -> dict:
 
     from .functionality.recognition import load_bank
 
-    bank_file = Path(models_dir) / "recognition.npz"
+    bank_file = Path(models_dir) / "recognition.bank"
     bank = load_bank(bank_file) if bank_file.is_file() else None
     result = evaluate_models(load_models(models_dir), out_dir, data, log=log, bank=bank)
     result.pop("raw_scores")

@@ -30,7 +30,7 @@ def import_inputs(wc):
     inputs = {"source": entry["path"]}
     if entry.get("category") is None and not source_names_category(entry["path"]):
         inputs["models"] = expand("results/models/{category}.npz", category=MODEL_CATEGORIES)
-        inputs["bank"] = "results/models/recognition.npz"
+        inputs["bank"] = "results/models/recognition.bank"
     return inputs
 
 
@@ -89,13 +89,13 @@ def model_targets():
     the models learned from the library and the real shapes too."""
     out = expand("results/models/{category}.npz", category=MODEL_CATEGORIES) + [
         "results/models/normalization.json",
-        "results/models/recognition.npz",
+        "results/models/recognition.bank",
         "results/models/evaluation.json",
         "results/scenes/sheet.png",
     ]
     if REAL["sets"]:
         out += expand("results/models_real/{category}.npz", category=MODEL_CATEGORIES) + [
-            "results/models_real/normalization.json", "results/models_real/recognition.npz"]
+            "results/models_real/normalization.json", "results/models_real/recognition.bank"]
     return out
 
 

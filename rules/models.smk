@@ -103,7 +103,7 @@ rule recognition_bank:
         real=lambda wc: expand("results/real_shapes/{dataset}", dataset=REAL["sets"])
         if wc.models == "models_real" else [],
     output:
-        "results/{models}/recognition.npz",
+        "results/{models}/recognition.bank",
     wildcard_constraints:
         models="models|models_real",
     params:
@@ -141,7 +141,7 @@ rule normalization:
 rule evaluate_models:
     input:
         models=expand("results/models/{category}.npz", category=MODEL_CATEGORIES),
-        bank="results/models/recognition.npz",
+        bank="results/models/recognition.bank",
     output:
         report="results/models/evaluation.json",
         confusion=report("results/models/confusion.png", caption="../report/confusion.rst",

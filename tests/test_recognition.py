@@ -191,8 +191,8 @@ def test_with_a_descriptor_bank_the_route_names_the_category_and_says_why(traine
     from fame.library import generate
 
     rows = [(lfd.descriptor(s), s.categories[0], s.id) for s, _, _ in trained["items"]]
-    save_bank(tmp_path / "recognition.npz", rows)
-    bank = load_bank(tmp_path / "recognition.npz")
+    save_bank(tmp_path / "recognition.bank", rows)
+    bank = load_bank(tmp_path / "recognition.bank")
     assert bank[1] == [r[1] for r in rows] and bank[0].shape == (len(rows), *rows[0][0].shape)
     shape = generate("cart", 1, 0)  # a held-out cart
     shape.categories = []
@@ -211,6 +211,6 @@ def test_a_broken_bank_is_one_clear_error(tmp_path):
     from fame.errors import FameError
     from fame.functionality.recognition import load_bank
 
-    (tmp_path / "recognition.npz").write_bytes(b"not an archive")
+    (tmp_path / "recognition.bank").write_bytes(b"not an archive")
     with pytest.raises(FameError, match="not a recognition bank"):
-        load_bank(tmp_path / "recognition.npz")
+        load_bank(tmp_path / "recognition.bank")

@@ -69,7 +69,7 @@ def test_workflow_runs_and_resumes(workdir):
     evaluation = json.loads((res / "models" / "evaluation.json").read_text())
     assert set(evaluation["auc"]) == {"chair", "table"} and evaluation["ikea_top1"] is None
     assert 0 <= evaluation["named_top1"] <= 1
-    assert evaluation["route"] == list(guess["route"].values())
+    assert evaluation["route"] == [guess["route"]["k"], guess["route"]["beta"]]
     assert (res / "models" / "chair.npz").exists() and (res / "models" / "confusion.png").exists()
     scene = json.loads((res / "scenes" / "chair" / "chair_0000.json").read_text())
     assert {"sitting", "support"} <= {it["type"] for it in scene["interactions"]}
@@ -161,7 +161,8 @@ def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(wor
     config["models"]["real"] = {"sets": ["coseg_chairs"], "root": str(root)}
     (workdir / "config.yaml").write_text(yaml.safe_dump(config))
     run = snakemake(workdir, "results/models_real/chair.npz",
-                    "results/models_real/normalization.json")
+                    "results/models_real/normalization.json",
+                    "results/models_real/recognition.bank")
     assert run.returncode == 0, run.stderr[-3000:]
     report = json.loads((workdir / "results/real_shapes/coseg_chairs/report.json").read_text())
     assert report["held_out"] == ["coseg_chairs:coseg_chair_0001"]
@@ -174,6 +175,10 @@ def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(wor
     summary = json.loads((workdir / "results/models_real/chair.json").read_text())
     library = json.loads((workdir / "results/models/chair.json").read_text())
     assert len(summary["inside_scores"]) == len(library["inside_scores"]) + 2  # two more chairs
+    from fame.functionality.recognition import load_bank
+
+    _, categories = load_bank(workdir / "results/models_real/recognition.bank")
+    assert categories == ["chair", "chair", "table", "table", "chair", "chair"]  # and the real
 
 
 def test_an_absent_real_set_stops_the_run_before_any_work(workdir):

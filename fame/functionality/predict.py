@@ -6,7 +6,7 @@ recognition route names (:mod:`fame.functionality.recognition`): the models'
 normalised scores, under recognition's weights
 (:data:`fame.functionality.model.RECOGNITION_INSIDE_WEIGHT`), plus the vote of
 its nearest training shapes by light field descriptor when the models come with
-a descriptor bank (``recognition.npz``); the models alone (top-1) otherwise.
+a descriptor bank (``recognition.bank``); the models alone (top-1) otherwise.
 The shape records the guess in ``meta["category_prediction"]``: ``source:
 "predicted"``, the category, the margin to the runner-up, every category's
 normalised score, and with a bank the route, the neighbours' categories and

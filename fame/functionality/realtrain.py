@@ -115,8 +115,10 @@ def drawn_real(set_dirs, per_category: int, seed: int = 0) -> list:
 
     Returns
     -------
-    list of dict
+    drawn : list of dict
         ``dir`` (the set's folder), ``id`` and ``category`` of each drawn shape.
+    prepared : int
+        How many shapes the sets hold.
     """
     from ..schemas import read_json
     from .realcv import capped
@@ -126,7 +128,7 @@ def drawn_real(set_dirs, per_category: int, seed: int = 0) -> list:
         report = read_json(Path(d) / "report.json")
         rows += [{"dir": Path(d), "id": r["id"], "category": r["category"]}
                  for r in sorted(report["imported"], key=lambda r: f"{r['id']}.json")]
-    return capped(rows, per_category, seed, key=lambda r: r["category"])
+    return capped(rows, per_category, seed, key=lambda r: r["category"]), len(rows)
 
 
 def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None) -> list:
@@ -142,7 +144,7 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
     """
     from .train import load_examples
 
-    kept = drawn_real(set_dirs, per_category, seed)
+    kept, prepared = drawn_real(set_dirs, per_category, seed)
     loaded = {}  # only the drawn shapes are read
     for d in dict.fromkeys(r["dir"] for r in kept):
         ids = {r["id"] for r in kept if r["dir"] == d}
@@ -153,7 +155,7 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
         counts = {}
         for r in kept:
             counts[r["category"]] = counts.get(r["category"], 0) + 1
-        log(f"{len(kept)} real training shapes (at most {per_category} per "
+        log(f"{len(kept)} of {prepared} real training shapes (at most {per_category} per "
             f"category): {dict(sorted(counts.items()))}")
     return examples
 
@@ -165,4 +167,4 @@ def real_bank_rows(set_dirs, per_category: int, seed: int = 0) -> list:
     from ..shape import load_shape
 
     return [(descriptor(load_shape(r["dir"] / "shapes" / f"{r['id']}.json")), r["category"],
-             r["id"]) for r in drawn_real(set_dirs, per_category, seed)]
+             r["id"]) for r in drawn_real(set_dirs, per_category, seed)[0]]

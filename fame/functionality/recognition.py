@@ -131,7 +131,9 @@ def bank_rows(library_dirs, lfd_dirs) -> list:
 
 
 def save_bank(path, rows) -> None:
-    """Write a descriptor bank (``descriptors``, ``categories``, ``ids``) atomically."""
+    """Write a descriptor bank atomically: a numpy ``.npz`` archive of ``descriptors``,
+    ``categories`` and ``ids`` (named ``recognition.bank`` beside the models, so that a
+    folder's ``*.npz`` stay its models)."""
     from ..atomic import atomic_path
 
     with atomic_path(path) as tmp, open(tmp, "wb") as f:
