@@ -232,15 +232,18 @@ def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored
     monkeypatch.setattr(recognition, "choose_route", spy)
     result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
                                per_category=2, upright=False, workers=0, bank=bank)
-    assert len(seen) == 2 and result["all"]["models"] == 12
+    assert len(seen) == 3 and result["all"]["models"] == 12
     for fold, inner in zip(result["folds"], seen):
         assert not inner & set(fold["test"])  # chosen on the fold's training models alone
         assert tuple(fold["chosen_route"]) in recognition.ROUTE_GRID
+    assert len(seen[2]) == 12  # and last on every model's cross-validated row
     for r in result["rows"]:
         k, beta = result["folds"][r["fold"]]["chosen_route"]
         assert r["named"] == recognition.named(r["scores"], r["neighbours"], k, beta)
         assert r["named_strict"] == (r["named"] == r["category"])
     assert 0 <= result["all"]["named_strict"] <= result["all"]["named_accepted"] <= 1
+    # the workflow's route: the choice on every model's cross-validated row
+    assert tuple(result["final_route"]) == recognition.choose_route(result["rows"])[0]
 
 
 def test_the_route_adds_the_neighbours_vote_to_the_models_scores():

@@ -547,7 +547,11 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                 s = summary(rows[-len(test):]) if test else {}
                 log(f"fold {k + 1}/{folds}: {len(train)} real training shapes, {len(test)} "
                     f"scored, top-1 strict {s.get('top1_strict')}, named {s.get('named_strict')}")
-    return {**report(rows, baseline, skipped, plan, per_category), "relabel": relabel}
+    out = {**report(rows, baseline, skipped, plan, per_category), "relabel": relabel}
+    if bank is not None:  # the workflow's route: chosen on every model's cross-validated row
+        final, tried = choose_route(rows)
+        out.update(final_route=list(final), final_route_objective=tried)
+    return out
 
 
 def plot_confusion(confusion, png) -> None:

@@ -26,8 +26,9 @@ NEIGHBOURS = 9
 #: alone.
 ROUTE_GRID = ((0, 0.0),) + tuple((k, b) for k in (3, 5, 9) for b in (0.1, 0.2, 0.3, 0.5, 1.0))
 
-#: The route the workflow uses: the choice of every fold of the grouped cross-validation
-#: (``fame eval real --folds 5 --json``).
+#: The route the workflow uses: :func:`choose_route` on the cross-validated rows of every
+#: real model (``final_route`` of ``fame eval real --folds 5 --json``; each fold's own choice,
+#: made on its training models alone, gives that report's figures).
 ROUTE = (5, 0.3)
 
 
