@@ -29,7 +29,7 @@ ROUTE_GRID = ((0, 0.0),) + tuple((k, b) for k in (3, 5, 9) for b in (0.1, 0.2, 0
 #: The route the workflow uses: :func:`choose_route` on the cross-validated rows of every
 #: real model (``final_route`` of ``fame eval real --folds 5 --json``; each fold's own choice,
 #: made on its training models alone, gives that report's figures).
-ROUTE = (5, 0.3)
+ROUTE = (9, 0.5)
 
 
 def neighbours(descriptor, bank, n: int = NEIGHBOURS) -> list:
