@@ -569,12 +569,17 @@ def report(rows, baseline, skipped, plan, per_category) -> dict:
     Returns
     -------
     dict
-        ``folds`` (each fold's training and scored models, ``SET/NAME``),
-        ``per_category``, ``skipped``, :func:`summary` of all cross-validated
-        rows (``all``), of the IKEA sets together (``ikea``), per source
-        (``by_source``) and per category (``by_category``), the same of the
-        library-only models (``library_only``), ``confusion`` (true -> predicted
-        counts) and ``rows``.
+        ``folds`` (each fold's training and scored models, ``SET/NAME``, and its
+        choices), ``per_category``, ``skipped``, :func:`summary` of all
+        cross-validated rows (``all``: top-1 strict and accepted, margin median,
+        the route's ``named_strict`` and ``named_accepted``, part labels, upright
+        as stored and turned, by axis and up to symmetry), of the IKEA sets
+        together (``ikea``), per source (``by_source``) and per category
+        (``by_category``), the same of the library-only models
+        (``library_only``), ``confusion`` (true -> predicted counts) and ``rows``
+        (each with every category's normalised score and, with a bank, its
+        nearest training shapes' categories). :func:`grouped_cv` adds
+        ``relabel`` and, with a bank, ``final_route``.
     """
     def split(rs, key):
         return {v: summary([r for r in rs if r[key] == v]) for v in sorted({r[key] for r in rs})}
