@@ -227,6 +227,7 @@ def heldout(models, seed=1, count=10, log=None, bank=None) -> dict:
     ``bank`` (:func:`fame.functionality.recognition.load_bank`), ``named_top1`` is the
     share the recognition route names right (:data:`~fame.functionality.recognition.ROUTE`).
     """
+    from ..lfd import descriptor
     from ..library import generate
     from .recognition import ROUTE, named, neighbours
 
@@ -238,8 +239,6 @@ def heldout(models, seed=1, count=10, log=None, bank=None) -> dict:
             props = ShapeProperties.of_shape(shape)
             scores = all_scores(models, props)
             if bank is not None:
-                from ..lfd import descriptor
-
                 hits.append(named(scores, neighbours(descriptor(shape), bank), *ROUTE) == c)
             labels = label_parts(models[c], props, shape.parts)["labels"]
             for p in shape.parts:

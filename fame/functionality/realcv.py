@@ -109,15 +109,9 @@ class RealModel:
     def standing(self):
         """The candidate ups that stand it as its true up does
         (:func:`fame.importer.upright_fit.standing_equivalents` of its meshes turned up)."""
-        from ..importer import parse_up_axis, prepare_part, read_source
-        from ..importer.normalise import UP_ROTATIONS
-        from ..importer.upright_fit import standing_equivalents, to_z_up
+        from ..importer.upright_fit import standing_equivalents, stored_and_upright
 
-        parts, _, manifest = read_source(self.folder)
-        meshes = [prepare_part(p) for p in parts]
-        axis = parse_up_axis(manifest.get("up_axis", "z"))
-        return standing_equivalents(meshes if axis == "z" else
-                                    to_z_up(meshes, UP_ROTATIONS[axis]))
+        return standing_equivalents(stored_and_upright(self.folder)[2])
 
 
 def import_real(sets, work, root=None, log=None):
@@ -332,10 +326,9 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
     With a descriptor ``bank`` (:func:`bank_of`) the row also lists the categories of its
     nearest training shapes (``neighbours``, :func:`fame.functionality.recognition.neighbours`).
     """
-    from .recognition import neighbours
-
     from ..shape import load_shape
     from .evaluation import all_scores, margin, top1
+    from .recognition import neighbours
     from .scoring import label_parts
 
     shape = load_shape(model.path)

@@ -151,14 +151,20 @@ def model_features(folder):
     upright : numpy.ndarray
         ``(6, k)`` features of the meshes turned to +Z up (the true up is row 0).
     """
+    meshes, axis, upright = stored_and_upright(folder)
+    return (feature_matrix(meshes, folder), CANDIDATES.index(axis),
+            feature_matrix(upright, folder))
+
+
+def stored_and_upright(folder):
+    """A real model's part meshes as stored, its manifest's up axis, and the meshes turned
+    to +Z up by it."""
     from . import parse_up_axis, prepare_part, read_source
 
     parts, _, manifest = read_source(folder)
     meshes = [prepare_part(p) for p in parts]
     axis = parse_up_axis(manifest.get("up_axis", "z"))
-    upright = meshes if axis == "z" else to_z_up(meshes, UP_ROTATIONS[axis])
-    return (feature_matrix(meshes, folder), CANDIDATES.index(axis),
-            feature_matrix(upright, folder))
+    return meshes, axis, meshes if axis == "z" else to_z_up(meshes, UP_ROTATIONS[axis])
 
 
 def standardisation(features):
