@@ -85,20 +85,22 @@ def cmd_diverse(args):
 def cmd_import(args):
     from .importer import import_tree
 
-    models = bank = None
+    models = bank = stacker = None
     if args.models is not None:
         from .functionality.predict import categorise
         from .functionality.recognition import load_bank
         from .functionality.scoring import load_models
+        from .functionality.stacking import models_stacker
 
         models = load_models(args.models)  # before any import: a bad folder writes nothing
         if (Path(args.models) / "recognition.bank").is_file():
             bank = load_bank(Path(args.models) / "recognition.bank")
+            stacker = models_stacker(args.models)
     written, errors = import_tree(args.source, args.output, shape_id=args.id,
                                   category=args.category, labels_file=args.labels,
                                   up_axis=args.up)
     for path in written:
-        guess = None if models is None else categorise(path, models, bank)
+        guess = None if models is None else categorise(path, models, bank, stacker)
         print(path if guess is None else
               f"{path} (category predicted: {guess['category']}, margin {guess['margin']})")
     for err in errors:
@@ -419,7 +421,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--models", default=None,
                    help="folder of CATEGORY.npz: a shape whose source names no category gets "
                         "the category the models name, with the vote of the folder's "
-                        "recognition.bank where it has one, recorded in "
+                        "recognition.bank where it has one (weighed by its learned route, "
+                        "recognition.stacker.json, where it has that too), recorded in "
                         "meta.category_prediction")
     s.set_defaults(func=cmd_import)
 
@@ -617,7 +620,9 @@ def parser() -> argparse.ArgumentParser:
                    help="real: rounds of re-labelling the real training shapes with each "
                         "fold's models before learning again (default 0)")
     s.add_argument("--models", default=None, help="folder of CATEGORY.npz (for `models`)")
-    s.add_argument("--out", default=None, help="folder for the evaluation's PNGs")
+    s.add_argument("--out", default=None,
+                   help="folder for the evaluation's PNGs (real: also "
+                        "recognition.stacker.json, the learned recognition route)")
     s.add_argument("--fit", action="store_true",
                    help="upright: refit the detector on library seed 0 and write "
                         "fame/importer/upright_weights.json instead of measuring")

@@ -54,7 +54,8 @@ def eval_contacts(data=None) -> dict:
 
 def eval_models(models_dir, out_dir=None, data=None, upright=True) -> dict:
     """Held-out, hybrid and IKEA evaluation of a folder of category models (and of the
-    recognition route, where the folder has its ``recognition.bank``).
+    recognition routes, where the folder has its ``recognition.bank`` and its
+    ``recognition.stacker.json``).
 
     With ``upright``, the upright detector's accuracy (:func:`eval_upright`)
     comes along: ``upright_accuracy`` over every case, and per source
@@ -72,10 +73,12 @@ def eval_models(models_dir, out_dir=None, data=None, upright=True) -> dict:
     from pathlib import Path
 
     from .functionality.recognition import load_bank
+    from .functionality.stacking import models_stacker
 
     bank_file = Path(models_dir) / "recognition.bank"
     bank = load_bank(bank_file) if bank_file.is_file() else None
-    result = evaluate_models(load_models(models_dir), out_dir, data, log=log, bank=bank)
+    result = evaluate_models(load_models(models_dir), out_dir, data, log=log, bank=bank,
+                             stacker=models_stacker(models_dir))
     result.pop("raw_scores")
     if upright:
         report = eval_upright(data=data, log=log)
@@ -303,6 +306,12 @@ def run(what: str, data=None, models=None, out=None, count=None, seed=1, fit=Fal
             from pathlib import Path
 
             plot_confusion(result["confusion"], Path(out) / "real_confusion.png")
+            if "final_stacker" in result:
+                from .functionality.stacking import save
+
+                plot_confusion(result["learned_confusion"],
+                               Path(out) / "real_confusion_learned.png", "the learned route")
+                save(Path(out) / "recognition.stacker.json", result["final_stacker"])
         return result
 
     if what == "clones":

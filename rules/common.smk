@@ -2,6 +2,7 @@
 from pathlib import Path
 
 
+from fame.functionality.stacking import SHIPPED as STACKER_SHIPPED
 from fame.vocab import CATEGORIES
 
 PARENT_IDS = sorted(p.stem for p in Path(config["parents"]).glob("*.json"))
@@ -23,14 +24,19 @@ MODEL_CATEGORIES = [k for k in config["library"]["kinds"] if k in CATEGORIES]
 
 def import_inputs(wc):
     """An import's source, and the category models when the models must name its category
-    (no ``category`` in its entry and no category word its source maps)."""
+    (no ``category`` in its entry and no category word its source maps): with real sets
+    configured, the models that learned from them and their learned route."""
     from fame.functionality.predict import source_names_category
 
     entry = INPUTS[wc.id]
     inputs = {"source": entry["path"]}
     if entry.get("category") is None and not source_names_category(entry["path"]):
-        inputs["models"] = expand("results/models/{category}.npz", category=MODEL_CATEGORIES)
-        inputs["bank"] = "results/models/recognition.bank"
+        models = "models_real" if REAL["sets"] else "models"
+        inputs["models"] = expand(f"results/{models}/{{category}}.npz",
+                                  category=MODEL_CATEGORIES)
+        inputs["bank"] = f"results/{models}/recognition.bank"
+        if REAL["sets"]:
+            inputs["stacker"] = "results/models_real/recognition.stacker.json"
     return inputs
 
 
@@ -95,7 +101,8 @@ def model_targets():
     ]
     if REAL["sets"]:
         out += expand("results/models_real/{category}.npz", category=MODEL_CATEGORIES) + [
-            "results/models_real/normalization.json", "results/models_real/recognition.bank"]
+            "results/models_real/normalization.json", "results/models_real/recognition.bank",
+            "results/models_real/recognition.stacker.json"]
     return out
 
 

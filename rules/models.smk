@@ -120,6 +120,28 @@ rule recognition_bank:
         "../scripts/recognition_bank.py"
 
 
+# The learned recognition route of the models that learn from real shapes: its weights come
+# from the grouped cross-validation of such models on the real sets (`fame eval real --out
+# DIR` writes DIR/recognition.stacker.json; FAME ships that file,
+# fame/functionality/recognition_stacker.json), kept to the models' categories.
+rule recognition_stacker:
+    input:
+        str(STACKER_SHIPPED),
+    output:
+        "results/models_real/recognition.stacker.json",
+    params:
+        categories=MODEL_CATEGORIES,
+    resources:
+        mem_mb=500,
+        runtime=5,
+    log:
+        "logs/recognition_stacker.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/recognition_stacker.py"
+
+
 rule normalization:
     input:
         expand("results/{{models}}/{category}.json", category=MODEL_CATEGORIES),

@@ -17,9 +17,11 @@ def job(smk, log):
         from fame.functionality.predict import categorise
         from fame.functionality.recognition import load_bank
         from fame.functionality.scoring import load_models
+        from fame.functionality.stacking import load
 
+        stacker = load(smk.input.stacker) if "stacker" in smk.input.keys() else None
         guess = categorise(out, load_models(Path(smk.input.models[0]).parent),
-                           load_bank(smk.input.bank))
+                           load_bank(smk.input.bank), stacker)
         if guess is not None:
             log(f"category predicted: {guess['category']} (margin {guess['margin']}; "
                 f"the models alone: {guess['models_category']})")

@@ -217,7 +217,7 @@ def test_the_workflows_default_cap_is_the_cross_validated_one():
 def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored_model(
         trained, fake_real, monkeypatch):
     from fame import lfd
-    from fame.functionality import realcv, recognition
+    from fame.functionality import realcv, recognition, stacking
 
     bank = ([lfd.descriptor(shape) for shape, _, _ in trained["items"]],
             [shape.categories[0] for shape, _, _ in trained["items"]])
@@ -230,6 +230,14 @@ def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored
         return original(rows, grid)
 
     monkeypatch.setattr(recognition, "choose_route", spy)
+    learned, learn = [], stacking.choose
+
+    def spy_learned(rows, categories, group=None, lambdas=stacking.LAMBDAS):
+        stacker, tried = learn(rows, categories, group, lambdas)
+        learned.append(({f"{r['source']}/{r['model']}" for r in rows}, stacker))
+        return stacker, tried
+
+    monkeypatch.setattr(stacking, "choose", spy_learned)
     result = realcv.grouped_cv(trained["examples"], trained["models"], folds=2, root=fake_real,
                                per_category=2, upright=False, workers=0, bank=bank)
     assert len(seen) == 3 and result["all"]["models"] == 12
@@ -244,6 +252,23 @@ def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored
     assert 0 <= result["all"]["named_strict"] <= result["all"]["named_accepted"] <= 1
     # the workflow's route: the choice on every model's cross-validated row
     assert tuple(result["final_route"]) == recognition.choose_route(result["rows"])[0]
+    # the learned route too: learned on the fold's training models alone, then on every row
+    def real(names):
+        return {n for n in names if not n.startswith("library/")}
+
+    assert len(learned) == 3 and len(real(learned[2][0])) == 12
+    for fold, (inner, stacker) in zip(result["folds"], learned):
+        assert not inner & set(fold["test"]) and fold["stacker_lambda"] == stacker["lambda"]
+        # it learns from library shapes of seed 2 too, which no model trained on
+        assert {n.split("/")[1].rsplit("_", 2)[0] for n in inner - real(inner)} == \
+            set(trained["models"])
+        for r in result["rows"]:
+            if f"{r['source']}/{r['model']}" in fold["test"]:
+                assert r["stacked"] == stacking.name(stacker, r)
+                assert len(r["proportions"]) == len(stacking.PROPORTIONS)
+    assert result["final_stacker"] == learned[2][1]
+    assert sum(sum(v.values()) for v in result["learned_confusion"].values()) == 12
+    assert 0 <= result["all"]["stacked_strict"] <= result["all"]["stacked_accepted"] <= 1
 
 
 def test_the_route_adds_the_neighbours_vote_to_the_models_scores():

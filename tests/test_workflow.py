@@ -162,7 +162,8 @@ def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(wor
     (workdir / "config.yaml").write_text(yaml.safe_dump(config))
     run = snakemake(workdir, "results/models_real/chair.npz",
                     "results/models_real/normalization.json",
-                    "results/models_real/recognition.bank")
+                    "results/models_real/recognition.bank",
+                    "results/models_real/recognition.stacker.json")
     assert run.returncode == 0, run.stderr[-3000:]
     report = json.loads((workdir / "results/real_shapes/coseg_chairs/report.json").read_text())
     assert report["held_out"] == ["coseg_chairs:coseg_chair_0001"]
@@ -179,6 +180,11 @@ def test_models_learn_from_a_real_set_and_hold_out_the_workflows_real_inputs(wor
 
     _, categories = load_bank(workdir / "results/models_real/recognition.bank")
     assert categories == ["chair", "chair", "table", "table", "chair", "chair"]  # and the real
+    from fame.functionality.stacking import load
+
+    # the learned route, kept to these models' categories
+    assert load(workdir / "results/models_real/recognition.stacker.json")["categories"] == \
+        ["chair", "table"]
 
 
 def test_an_absent_real_set_stops_the_run_before_any_work(workdir):

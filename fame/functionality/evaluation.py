@@ -219,27 +219,37 @@ def weight_cross_validation(models, rows, accept, folds=5, prefix="ikea_") -> di
             f"{prefix}cv_weights": chosen}
 
 
-def heldout(models, seed=1, count=10, log=None, bank=None) -> dict:
+def heldout(models, seed=1, count=10, log=None, bank=None, stacker=None) -> dict:
     """Top-1, per-category AUC, label accuracy and the confusion on held-out shapes.
 
     ``label_errors`` counts the wrongly labelled parts by category, part name,
     true and predicted label, the most common first. With the models' descriptor
     ``bank`` (:func:`fame.functionality.recognition.load_bank`), ``named_top1`` is the
-    share the recognition route names right (:data:`~fame.functionality.recognition.ROUTE`).
+    share the recognition route names right (:data:`~fame.functionality.recognition.ROUTE`);
+    with a ``stacker`` too (:func:`fame.functionality.stacking.load`), ``stacked_top1`` is
+    the share the learned route names right.
     """
     from ..lfd import descriptor
     from ..library import generate
     from .recognition import ROUTE, named, neighbours
+    from .stacking import name as learned
+    from .stacking import proportions
 
     cats = [c for c in CATEGORIES if c in models]
-    rows, label_ok, label_n, errors, hits = [], 0, 0, {}, []
+    rows, label_ok, label_n, errors, hits, stacked = [], 0, 0, {}, [], []
     for c in cats:
         for i in range(count):
             shape = generate(c, seed, i)
             props = ShapeProperties.of_shape(shape)
             scores = all_scores(models, props)
             if bank is not None:
-                hits.append(named(scores, neighbours(descriptor(shape), bank), *ROUTE) == c)
+                near = neighbours(descriptor(shape), bank)
+                hits.append(named(scores, near, *ROUTE) == c)
+                if stacker is not None:
+                    stacked.append(learned(stacker, {
+                        "scores": {d: v[1] for d, v in scores.items()}, "neighbours": near,
+                        "proportions": proportions(props.points, props.normals,
+                                                   props.part)}) == c)
             labels = label_parts(models[c], props, shape.parts)["labels"]
             for p in shape.parts:
                 truth = p.label if p.label in models[c].patch_types else None
@@ -257,6 +267,8 @@ def heldout(models, seed=1, count=10, log=None, bank=None) -> dict:
     auc = {c: roc_auc([s[c][0] for k, s in rows if k == c], [s[c][0] for k, s in rows if k != c])
            for c in cats}
     named_top1 = {"named_top1": float(np.mean(hits)), "route": list(ROUTE)} if hits else {}
+    if stacked:
+        named_top1["stacked_top1"] = float(np.mean(stacked))
     return {"top1": sum(top1(s) == c for c, s in rows) / len(rows), **named_top1,
             **margin_stats([margin(s, c) for c, s in rows]),
             **ceiling_stats([margin_ceiling(models, s, c) for c, s in rows]),
@@ -551,7 +563,7 @@ def plot_distributions(models, png) -> None:
 
 
 def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data=True,
-                    log=None, bank=None) -> dict:
+                    log=None, bank=None, stacker=None) -> dict:
     """The full evaluation; writes the two PNGs into ``out_dir`` when given.
 
     Parameters
@@ -563,10 +575,12 @@ def evaluate_models(models, out_dir=None, data=None, count=10, seed=1, real_data
     bank : tuple, optional
         The models' descriptor bank: the held-out shapes are also named by the
         recognition route (:func:`heldout`).
+    stacker : dict, optional
+        The models' learned route: with the bank, the held-out shapes are also named by it.
     """
     from pathlib import Path
 
-    result = heldout(models, seed=seed, count=count, log=log, bank=bank)
+    result = heldout(models, seed=seed, count=count, log=log, bank=bank, stacker=stacker)
     result.update(hybrids(models))
     result.update(spaces(models, seed=seed, count=count))
     result.update(ikea(models, data) if real_data else no_ikea())

@@ -17,7 +17,7 @@ override it with ``category`` in the config.
 from __future__ import annotations
 
 
-def predict_category(shape, models, bank=None, route=None) -> dict:
+def predict_category(shape, models, bank=None, route=None, stacker=None) -> dict:
     """The category of a whole shape under ``models`` (and a descriptor ``bank``).
 
     Parameters
@@ -30,6 +30,9 @@ def predict_category(shape, models, bank=None, route=None) -> dict:
         (:func:`fame.functionality.recognition.load_bank`).
     route : tuple, optional
         ``(k, beta)`` (default :data:`fame.functionality.recognition.ROUTE`).
+    stacker : dict, optional
+        The learned route's weights (:func:`fame.functionality.stacking.load`); with a
+        bank it names the category instead of ``route``.
 
     Returns
     -------
@@ -42,7 +45,8 @@ def predict_category(shape, models, bank=None, route=None) -> dict:
     from .properties import ShapeProperties
     from .recognition import ROUTE, named, neighbours, route_scores
 
-    scores = all_scores(models, ShapeProperties.of_shape(shape))
+    props = ShapeProperties.of_shape(shape)
+    scores = all_scores(models, props)
     out = {"source": "predicted",
            "scores": {c: round(v[1], 4) for c, v in sorted(scores.items())}}
     if bank is None:
@@ -51,19 +55,28 @@ def predict_category(shape, models, bank=None, route=None) -> dict:
     else:
         from ..lfd import descriptor
 
-        k, beta = ROUTE if route is None else route
         near = neighbours(descriptor(shape), bank)
-        joint = route_scores(scores, near, k, beta)
-        best = named(scores, near, k, beta)
-        out.update(route={"k": k, "beta": beta}, neighbours=near[:k] if k else [],
-                   models_category=top1(scores))
+        if stacker is not None:
+            from .stacking import logits, name, proportions
+
+            row = {"scores": out["scores"], "neighbours": near,
+                   "proportions": proportions(props.points, props.normals, props.part)}
+            joint, best = logits(stacker, row), name(stacker, row)
+            out.update(route={"learned": True, "lambda": stacker.get("lambda")},
+                       neighbours=near, proportions=row["proportions"])
+        else:
+            k, beta = ROUTE if route is None else route
+            joint = route_scores(scores, near, k, beta)
+            best = named(scores, near, k, beta)
+            out.update(route={"k": k, "beta": beta}, neighbours=near[:k] if k else [])
+        out["models_category"] = top1(scores)
     others = [v for c, v in joint.items() if c != best]
     out["category"] = best
     out["margin"] = round(joint[best] - max(others), 4) if others else None
     return out
 
 
-def categorise(json_path, models, bank=None) -> dict | None:
+def categorise(json_path, models, bank=None, stacker=None) -> dict | None:
     """Give the shape at ``json_path`` its predicted category if it has none.
 
     The shape file is rewritten atomically with ``categories = [predicted]``
@@ -81,7 +94,7 @@ def categorise(json_path, models, bank=None) -> dict | None:
     shape = load_shape(json_path)
     if shape.categories:
         return None
-    guess = predict_category(shape, models, bank)
+    guess = predict_category(shape, models, bank, stacker=stacker)
     shape.categories = [guess["category"]]
     shape.meta["category_prediction"] = guess
     save_shape(shape, json_path)

@@ -114,6 +114,59 @@ class RealModel:
         return standing_equivalents(stored_and_upright(self.folder)[2])
 
 
+#: Library seed of the shapes the learned recognition route also learns from (seed 0 trains
+#: the models, seed 1 measures them, :func:`fame.functionality.evaluation.heldout`).
+LIBRARY_ROWS_SEED = 2
+
+#: Library shapes per category the learned route learns from (:func:`library_shapes`).
+LIBRARY_ROWS = 10
+
+
+@dataclass
+class LibraryShape:
+    """A library shape scored beside the real models, so that the learned recognition
+    route (:mod:`fame.functionality.stacking`) also sees every category the real sets
+    lack. It has the attributes :func:`score_real` reads."""
+
+    name: str
+    category: str
+    shape: object
+    source: str = "library"
+    truth: bool = False
+
+    @property
+    def group(self) -> str:
+        """Its own cross-validation group."""
+        return f"library:{self.name}"
+
+    @cached_property
+    def props(self):
+        """The :class:`~fame.functionality.properties.ShapeProperties` of its default points."""
+        from .properties import ShapeProperties
+
+        return ShapeProperties.of_shape(self.shape)
+
+    @cached_property
+    def lfd(self):
+        """Its light field descriptor."""
+        from ..lfd import descriptor
+
+        return descriptor(self.shape)
+
+
+def library_shapes(categories, seed: int = LIBRARY_ROWS_SEED,
+                   count: int = LIBRARY_ROWS) -> list:
+    """``count`` library shapes of library ``seed`` per category, as :class:`LibraryShape`."""
+    from ..library import generate
+
+    out = []
+    for c in categories:
+        for i in range(count):
+            shape = generate(c, seed, i)
+            out.append(LibraryShape(f"{shape.id}_seed{seed}", c, shape))
+    return out
+
+
 def import_real(sets, work, root=None, log=None):
     """Import every model of the real data sets into ``work/SET/``.
 
@@ -324,14 +377,16 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
     """One real model's recognition under ``models``, and its part labels against truth.
 
     With a descriptor ``bank`` (:func:`bank_of`) the row also lists the categories of its
-    nearest training shapes (``neighbours``, :func:`fame.functionality.recognition.neighbours`).
+    nearest training shapes (``neighbours``, :func:`fame.functionality.recognition.neighbours`)
+    and its ``proportions`` (:func:`fame.functionality.stacking.proportions`), for the
+    recognition routes.
     """
     from ..shape import load_shape
     from .evaluation import all_scores, margin, top1
     from .recognition import neighbours
     from .scoring import label_parts
+    from .stacking import proportions
 
-    shape = load_shape(model.path)
     props = model.props
     scores = all_scores(models, props)
     best = top1(scores)
@@ -342,7 +397,9 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
            "scores": {c: round(float(v[1]), 4) for c, v in sorted(scores.items())}}
     if bank is not None:
         row["neighbours"] = neighbours(model.lfd, bank)
+        row["proportions"] = proportions(props.points, props.normals, props.part)
     if model.truth:
+        shape = load_shape(model.path)
         labels = label_parts(models[model.category], props, shape.parts)["labels"]
         row["part_labels"] = [int(labels[p.id] == p.label) for p in shape.parts]
     return row
@@ -358,13 +415,16 @@ def objective(rows) -> float:
 
 
 def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed=0,
-               workers=2, cache=None, log=None, bank=None) -> tuple:
+               workers=2, cache=None, log=None, bank=None, extra=()) -> tuple:
     """The cap on real training shapes per category, chosen by grouped cross-validation
     on ``models`` alone (an outer fold's training models: its test models are not seen).
 
     ``bank``, the library's descriptor bank (:func:`library_bank`), adds each inner
     row's nearest training shapes (the library's and the inner fold's), for the choice
     of the recognition route (:func:`fame.functionality.recognition.choose_route`).
+    ``extra`` (:class:`LibraryShape`, with a bank) are dealt into the inner folds by
+    position and scored by each inner fold's models too, as rows for the learned route;
+    the objective counts the real models' rows alone.
 
     Returns
     -------
@@ -373,7 +433,8 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
     scores : dict
         Choice -> objective.
     rows : list of dict
-        The inner rows (:func:`score_real`) of ``best``.
+        The inner rows (:func:`score_real`, with ``inner_fold``) of ``best``, the
+        ``extra`` rows last.
     """
     from ..datasets import grouped_folds
     from .evaluation import accepted_categories
@@ -383,7 +444,7 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
     fold_of = grouped_folds([m.group for m in models], folds, seed)
     trained, scores, inner = {}, {}, {}
     for cap in choices:
-        rows = []
+        rows, more = [], []
         for k in range(folds):
             train = capped([m for m, f in zip(models, fold_of) if f != k], cap, seed)
             key = tuple((m.source, m.name) for m in train)
@@ -391,9 +452,12 @@ def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed
                 trained[key] = train_models(
                     library + real_examples(train, library_models, cache), categories, workers)
             fold_bank = bank_of(bank, train) if bank is not None else None
-            rows += [score_real(trained[key], m, accept, fold_bank)
+            rows += [{**score_real(trained[key], m, accept, fold_bank), "inner_fold": k}
                      for m, f in zip(models, fold_of) if f == k]
-        scores[cap], inner[cap] = round(objective(rows), 4), rows
+            if bank is not None:
+                more += [{**score_real(trained[key], m, accept, fold_bank), "inner_fold": k}
+                         for i, m in enumerate(extra) if i % folds == k]
+        scores[cap], inner[cap] = round(objective(rows), 4), rows + more
         if log:
             log(f"  inner cross-validation, at most {cap} real shapes per category: "
                 f"{scores[cap]}")
@@ -410,9 +474,10 @@ def summary(rows) -> dict:
            "top1_strict": round(float(np.mean([r["strict"] for r in rows])), 4),
            "top1_accepted": round(float(np.mean([r["accepted"] for r in rows])), 4),
            "margin_median": round(float(np.median([r["margin"] for r in rows])), 4)}
-    if all("named" in r for r in rows):
-        out["named_strict"] = round(float(np.mean([r["named_strict"] for r in rows])), 4)
-        out["named_accepted"] = round(float(np.mean([r["named_accepted"] for r in rows])), 4)
+    for route in ("named", "stacked"):
+        if all(route in r for r in rows):
+            for key in (f"{route}_strict", f"{route}_accepted"):
+                out[key] = round(float(np.mean([r[key] for r in rows])), 4)
     if all("as_stored" in r for r in rows):
         for key in ("as_stored", "turned", "as_stored_same", "turned_same"):
             out[f"upright_{key}"] = round(float(np.mean([r[key] for r in rows])), 4)
@@ -485,6 +550,7 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
     from ..importer.upright_fit import library_features
     from .evaluation import accepted_categories
     from .recognition import choose_route, named
+    from .stacking import choose, name
 
     sets = [s for s in (sets or REAL_SETS) if real_set_models(s, root)]
     if not sets:
@@ -498,7 +564,8 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
         baseline = [score_real(library_models, m, accept) for m in models]
         up_library = library_features(log=log)[0] if upright else None
         choices = [per_category] if isinstance(per_category, int) else list(per_category)
-        rows, plan, cache = [], [], {}
+        rows, plan, cache, extra_rows = [], [], {}, []
+        extra = library_shapes(categories) if bank is not None else []
         for k in range(folds):
             outer = [m for m, f in zip(models, fold_of) if f != k]
             chosen = {}
@@ -508,14 +575,19 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                     log(f"fold {k + 1}/{folds}: inner cross-validation of its training models")
                 cap, inner, inner_rows = choose_cap(library, library_models, outer, choices,
                                                     seed=seed, workers=workers, cache=cache,
-                                                    log=log, bank=bank)
+                                                    log=log, bank=bank, extra=extra)
                 if len(choices) > 1:
                     chosen = {"chosen_per_category": cap, "inner_objective": inner}
                 if bank is not None:
-                    route, tried = choose_route(inner_rows)
-                    chosen.update(chosen_route=list(route), inner_route_objective=tried)
+                    route, tried = choose_route([r for r in inner_rows
+                                                 if r["source"] != "library"])
+                    stacker, tried_lam = choose(inner_rows, categories, group="inner_fold")
+                    chosen.update(chosen_route=list(route), inner_route_objective=tried,
+                                  stacker_lambda=stacker["lambda"],
+                                  inner_stacker_objective=tried_lam)
                     if log:
-                        log(f"  recognition route chosen: k {route[0]}, beta {route[1]}")
+                        log(f"  recognition route chosen: k {route[0]}, beta {route[1]}; "
+                            f"learned route: lambda {stacker['lambda']}")
             train = capped(outer, cap, seed)
             test = [m for m, f in zip(models, fold_of) if f == k]
             plan.append({"fold": k, **chosen, "train": [f"{m.source}/{m.name}" for m in train],
@@ -535,25 +607,47 @@ def grouped_cv(library, library_models, folds=5, seed=0, sets=None, root=None,
                     row["named_strict"] = row["named"] == m.category
                     row["named_accepted"] = row["named_strict"] or \
                         row["named"] in accept.get(m.category, ())
+                    row["stacked"] = name(stacker, row)
+                    row["stacked_strict"] = row["stacked"] == m.category
+                    row["stacked_accepted"] = row["stacked_strict"] or \
+                        row["stacked"] in accept.get(m.category, ())
                 rows.append(row)
+            if fold_bank is not None:  # the library's rows for the workflow's learned route
+                extra_rows += [{**score_real(trained, m, accept, fold_bank), "fold": k}
+                               for i, m in enumerate(extra) if i % folds == k]
             if log:
                 s = summary(rows[-len(test):]) if test else {}
                 log(f"fold {k + 1}/{folds}: {len(train)} real training shapes, {len(test)} "
-                    f"scored, top-1 strict {s.get('top1_strict')}, named {s.get('named_strict')}")
+                    f"scored, top-1 strict {s.get('top1_strict')}, named {s.get('named_strict')}"
+                    f", learned route {s.get('stacked_strict')}")
     out = {**report(rows, baseline, skipped, plan, per_category), "relabel": relabel}
     if bank is not None:  # the workflow's route: chosen on every model's cross-validated row
         final, tried = choose_route(rows)
         out.update(final_route=list(final), final_route_objective=tried)
+        stacker, tried = choose(rows + extra_rows, categories, group="fold")
+        out.update(final_stacker=stacker, final_stacker_objective=tried,
+                   stacker_library_rows={"seed": LIBRARY_ROWS_SEED, "per_category": LIBRARY_ROWS,
+                                         "rows": len(extra_rows)})
     return out
 
 
-def plot_confusion(confusion, png) -> None:
-    """The cross-validated confusion matrix of the real models, as a picture."""
+def plot_confusion(confusion, png, by="the models") -> None:
+    """The cross-validated confusion matrix of the real models, as a picture (``by``: who
+    names them, for the title)."""
     from .evaluation import plot_confusion as draw
 
     order = sorted(confusion)
     draw({c: confusion[c] for c in order}, png,
-         title="real models, grouped cross-validation (true category by row)")
+         title=f"real models named by {by}, grouped cross-validation (true category by row)")
+
+
+def confusion_of(rows, key="predicted") -> dict:
+    """``{true category: {named: count}}`` of ``rows`` named by their ``key``."""
+    out = {}
+    for r in rows:
+        row = out.setdefault(r["category"], {})
+        row[r[key]] = row.get(r[key], 0) + 1
+    return out
 
 
 def report(rows, baseline, skipped, plan, per_category) -> dict:
@@ -565,23 +659,26 @@ def report(rows, baseline, skipped, plan, per_category) -> dict:
         ``folds`` (each fold's training and scored models, ``SET/NAME``, and its
         choices), ``per_category``, ``skipped``, :func:`summary` of all
         cross-validated rows (``all``: top-1 strict and accepted, margin median,
-        the route's ``named_strict`` and ``named_accepted``, part labels, upright
+        the routes' ``named_strict``, ``named_accepted``, ``stacked_strict`` and
+        ``stacked_accepted``, part labels, upright
         as stored and turned, by axis and up to symmetry), of the IKEA sets
         together (``ikea``), per source (``by_source``) and per category
         (``by_category``), the same of the library-only models
-        (``library_only``), ``confusion`` (true -> predicted counts) and ``rows``
+        (``library_only``), ``confusion`` (true -> predicted counts; with a bank
+        also ``learned_confusion``, true -> named by the learned route) and ``rows``
         (each with every category's normalised score and, with a bank, its
-        nearest training shapes' categories). :func:`grouped_cv` adds
-        ``relabel`` and, with a bank, ``final_route``.
+        nearest training shapes' categories, its proportions and what each route
+        names). :func:`grouped_cv` adds ``relabel`` and, with a bank,
+        ``final_route`` and ``final_stacker`` (the learned route of
+        :mod:`fame.functionality.stacking`, learned on every cross-validated row),
+        with the objectives they were chosen by.
     """
     def split(rs, key):
         return {v: summary([r for r in rs if r[key] == v]) for v in sorted({r[key] for r in rs})}
 
     ikea = [r for r in rows if r["source"].startswith("ikea")]
-    confusion = {}
-    for r in rows:
-        row = confusion.setdefault(r["category"], {})
-        row[r["predicted"]] = row.get(r["predicted"], 0) + 1
+    learned = {"learned_confusion": confusion_of(rows, "stacked")} \
+        if rows and all("stacked" in r for r in rows) else {}
     return {"format": "fame-eval-real/1", "folds": plan, "per_category": per_category,
             "skipped": skipped, "all": summary(rows), "ikea": summary(ikea),
             "by_source": split(rows, "source"), "by_category": split(rows, "category"),
@@ -589,4 +686,4 @@ def report(rows, baseline, skipped, plan, per_category) -> dict:
                              "ikea": summary([r for r in baseline
                                               if r["source"].startswith("ikea")]),
                              "by_source": split(baseline, "source")},
-            "confusion": confusion, "rows": rows}
+            "confusion": confusion_of(rows), **learned, "rows": rows}
