@@ -42,8 +42,39 @@ REAL_PER_CATEGORY = 100
 INNER_FOLDS = 3
 
 
+class Scored:
+    """What :func:`score_real` reads of a scored shape, computed once from :meth:`loaded`
+    when first asked for and shared by every fold: its analysis points, their
+    properties and its light field descriptor."""
+
+    def loaded(self):
+        """The shape itself (:class:`fame.shape.Shape`)."""
+        raise NotImplementedError
+
+    @cached_property
+    def cloud(self):
+        """The shape's analysis points (:func:`fame.preprocess.sample`, default parameters)."""
+        from ..preprocess import PreprocessParams, sample
+
+        return sample(self.loaded(), PreprocessParams())
+
+    @cached_property
+    def props(self):
+        """The :class:`~fame.functionality.properties.ShapeProperties` of :attr:`cloud`."""
+        from .properties import ShapeProperties
+
+        return ShapeProperties.from_cloud(self.cloud)
+
+    @cached_property
+    def lfd(self):
+        """Its light field descriptor (:func:`fame.lfd.descriptor`)."""
+        from ..lfd import descriptor
+
+        return descriptor(self.loaded())
+
+
 @dataclass
-class RealModel:
+class RealModel(Scored):
     """One imported real model.
 
     Attributes
@@ -63,8 +94,8 @@ class RealModel:
     folder : pathlib.Path
         The source model folder.
 
-    Its analysis points, their properties and its upright features are computed
-    once, when first asked for, and shared by every fold.
+    Its points, properties, descriptor (:class:`Scored`) and upright features are
+    computed once, when first asked for, and shared by every fold.
     """
 
     source: str
@@ -75,20 +106,11 @@ class RealModel:
     truth: bool
     folder: Path
 
-    @cached_property
-    def cloud(self):
-        """The shape's analysis points (:func:`fame.preprocess.sample`, default parameters)."""
-        from ..preprocess import PreprocessParams, sample
+    def loaded(self):
+        """The imported shape."""
         from ..shape import load_shape
 
-        return sample(load_shape(self.path), PreprocessParams())
-
-    @cached_property
-    def props(self):
-        """The :class:`~fame.functionality.properties.ShapeProperties` of :attr:`cloud`."""
-        from .properties import ShapeProperties
-
-        return ShapeProperties.from_cloud(self.cloud)
+        return load_shape(self.path)
 
     @cached_property
     def upright(self):
@@ -96,14 +118,6 @@ class RealModel:
         from ..importer.upright_fit import model_features
 
         return model_features(self.folder)
-
-    @cached_property
-    def lfd(self):
-        """Its light field descriptor (:func:`fame.lfd.descriptor` of the imported shape)."""
-        from ..lfd import descriptor
-        from ..shape import load_shape
-
-        return descriptor(load_shape(self.path))
 
     @cached_property
     def standing(self):
@@ -123,7 +137,7 @@ LIBRARY_ROWS = 10
 
 
 @dataclass
-class LibraryShape:
+class LibraryShape(Scored):
     """A library shape scored beside the real models, so that the learned recognition
     route (:mod:`fame.functionality.stacking`) also sees every category the real sets
     lack. It has the attributes :func:`score_real` reads."""
@@ -139,19 +153,9 @@ class LibraryShape:
         """Its own cross-validation group."""
         return f"library:{self.name}"
 
-    @cached_property
-    def props(self):
-        """The :class:`~fame.functionality.properties.ShapeProperties` of its default points."""
-        from .properties import ShapeProperties
-
-        return ShapeProperties.of_shape(self.shape)
-
-    @cached_property
-    def lfd(self):
-        """Its light field descriptor."""
-        from ..lfd import descriptor
-
-        return descriptor(self.shape)
+    def loaded(self):
+        """The generated shape."""
+        return self.shape
 
 
 def library_shapes(categories, seed: int = LIBRARY_ROWS_SEED,
