@@ -642,7 +642,7 @@ def plot_confusion(confusion, png, by="the models") -> None:
 
     order = sorted(confusion)
     draw({c: confusion[c] for c in order}, png,
-         title=f"real models named by {by}, grouped cross-validation (true category by row)")
+         title=f"real models named by {by} (grouped cross-validation)")
 
 
 def confusion_of(rows, key="predicted") -> dict:
