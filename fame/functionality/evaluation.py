@@ -233,7 +233,7 @@ def heldout(models, seed=1, count=10, log=None, bank=None, stacker=None) -> dict
     from ..library import generate
     from .recognition import ROUTE, named, neighbours
     from .stacking import name as learned
-    from .stacking import proportions
+    from .stacking import proportions_of
 
     cats = [c for c in CATEGORIES if c in models]
     rows, label_ok, label_n, errors, hits, stacked = [], 0, 0, {}, [], []
@@ -248,8 +248,7 @@ def heldout(models, seed=1, count=10, log=None, bank=None, stacker=None) -> dict
                 if stacker is not None:
                     stacked.append(learned(stacker, {
                         "scores": {d: v[1] for d, v in scores.items()}, "neighbours": near,
-                        "proportions": proportions(props.points, props.normals,
-                                                   props.part)}) == c)
+                        "proportions": proportions_of(props)}) == c)
             labels = label_parts(models[c], props, shape.parts)["labels"]
             for p in shape.parts:
                 truth = p.label if p.label in models[c].patch_types else None

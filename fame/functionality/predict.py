@@ -57,10 +57,10 @@ def predict_category(shape, models, bank=None, route=None, stacker=None) -> dict
 
         near = neighbours(descriptor(shape), bank)
         if stacker is not None:
-            from .stacking import logits, name, proportions
+            from .stacking import logits, name, proportions_of
 
             row = {"scores": out["scores"], "neighbours": near,
-                   "proportions": proportions(props.points, props.normals, props.part)}
+                   "proportions": proportions_of(props)}
             joint, best = logits(stacker, row), name(stacker, row)
             out.update(route={"learned": True, "lambda": stacker.get("lambda")},
                        neighbours=near, proportions=row["proportions"])

@@ -389,7 +389,7 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
     from .evaluation import all_scores, margin, top1
     from .recognition import neighbours
     from .scoring import label_parts
-    from .stacking import proportions
+    from .stacking import proportions_of
 
     props = model.props
     scores = all_scores(models, props)
@@ -401,7 +401,7 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
            "scores": {c: round(float(v[1]), 4) for c, v in sorted(scores.items())}}
     if bank is not None:
         row["neighbours"] = neighbours(model.lfd, bank)
-        row["proportions"] = proportions(props.points, props.normals, props.part)
+        row["proportions"] = proportions_of(props)
     if model.truth:
         shape = load_shape(model.path)
         labels = label_parts(models[model.category], props, shape.parts)["labels"]
@@ -412,10 +412,9 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
 def objective(rows) -> float:
     """What the inner cross-validation maximises: the mean over sources of the strict
     top-1 (so that the many COSEG chairs do not outweigh the IKEA sets)."""
-    by = {}
-    for r in rows:
-        by.setdefault(r["source"], []).append(r["strict"])
-    return float(np.mean([np.mean(v) for v in by.values()])) if by else 0.0
+    from .recognition import source_mean
+
+    return source_mean(rows, lambda r: r["strict"])
 
 
 def choose_cap(library, library_models, models, choices, folds=INNER_FOLDS, seed=0,

@@ -73,16 +73,22 @@ def named(scores, near, k: int, beta: float) -> str:
     return max(sorted(joint), key=lambda c: joint[c])
 
 
+def source_mean(rows, right) -> float:
+    """Mean over the rows' ``source`` of the share of rows for which ``right(row)`` holds,
+    each source weighing the same (0 without rows)."""
+    by = {}
+    for r in rows:
+        by.setdefault(r["source"], []).append(bool(right(r)))
+    return float(np.mean([np.mean(v) for v in by.values()])) if by else 0.0
+
+
 def objective(rows, k: int, beta: float) -> float:
     """Mean over sources of the share of ``rows`` named right under ``(k, beta)``.
 
     Each row has ``source``, ``category``, ``scores`` and ``neighbours``.
     """
-    by = {}
-    for r in rows:
-        by.setdefault(r["source"], []).append(
-            named(r["scores"], r["neighbours"], k, beta) == r["category"])
-    return float(np.mean([np.mean(v) for v in by.values()])) if by else 0.0
+    return source_mean(rows, lambda r: named(r["scores"], r["neighbours"], k, beta)
+                       == r["category"])
 
 
 def choose_route(rows, grid=ROUTE_GRID) -> tuple:

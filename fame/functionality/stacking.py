@@ -89,6 +89,13 @@ def proportions(points, normals, part) -> list:
     return [round(float(v), 5) for v in out]
 
 
+def proportions_of(points) -> list:
+    """:func:`proportions` of analysis points that carry ``points``, ``normals`` and
+    ``part`` (a :class:`~fame.functionality.properties.ShapeProperties` or a
+    :class:`~fame.sampling.PointCloud`)."""
+    return proportions(points.points, points.normals, points.part)
+
+
 def _evidence(rows, categories):
     """``(scores, shares)``, each ``(n, K)``: the rows' normalised scores and their
     neighbours' shares of each category."""
@@ -187,10 +194,9 @@ def name(stacker, row) -> str:
 
 def objective(stacker, rows) -> float:
     """Mean over sources of the share of ``rows`` the stacker names right."""
-    by = {}
-    for r in rows:
-        by.setdefault(r["source"], []).append(name(stacker, r) == r["category"])
-    return float(np.mean([np.mean(v) for v in by.values()])) if by else 0.0
+    from .recognition import source_mean
+
+    return source_mean(rows, lambda r: name(stacker, r) == r["category"])
 
 
 def choose(rows, categories, group=None, lambdas=LAMBDAS) -> tuple:
@@ -214,6 +220,8 @@ def choose(rows, categories, group=None, lambdas=LAMBDAS) -> tuple:
     tried : dict
         Penalty (as text) -> cross-validated :func:`objective`.
     """
+    from .recognition import source_mean
+
     if group is None:
         from ..datasets import grouped_folds
 
@@ -228,10 +236,7 @@ def choose(rows, categories, group=None, lambdas=LAMBDAS) -> tuple:
             test = [r for r, f in zip(rows, fold_of) if f == k]
             stacker = fit(train, categories, lam)
             held += [dict(r, named=name(stacker, r)) for r in test]
-        by = {}
-        for r in held:
-            by.setdefault(r["source"], []).append(r["named"] == r["category"])
-        tried[str(lam)] = round(float(np.mean([np.mean(v) for v in by.values()])), 4)
+        tried[str(lam)] = round(source_mean(held, lambda r: r["named"] == r["category"]), 4)
     best = max(lambdas, key=lambda lam: (tried[str(lam)], -lam))
     return fit(rows, categories, best), tried
 
