@@ -1,21 +1,68 @@
 # Data augmentation (seed section 6.2): evolved shapes as labelled point clouds, PointNet part
 # segmentation trained without and with them, label accuracy on partial test shapes.
 #
-# results/augment/CATEGORY/: evolution/ (the population's generations, as results/genN/),
-# standard/evolved/test .npz + .h5 (the cloud sets), test/ (the partial test shapes),
-# runs/fPCT_sSEED.pt + .json (one training each), baseline.pt and augmented.pt, and the
-# figures; results/augment/summary.json and accuracy.png gather them. With
-# augment.ceiling_copies, ceiling.npz (partial copies of the standard shapes) and
-# runs/ceiling_f100_sSEED add the ceiling.
+# results/augment/real_split/ (the real labelled shapes imported and split once: shapes/,
+# split.json), results/augment/tests/CATEGORY/ (the partial test shapes and their cloud sets,
+# tests.json, and test.png), and per standard set STD (augment.standard: library, real) and
+# category: results/augment/STD/CATEGORY/ evolution/ (the population's generations, as
+# results/genN/), standard/evolved .npz + .h5 and sets.json (the cloud sets), runs/fPCT_sSEED.pt
+# + .json (one training each), baseline.pt and augmented.pt, the figures, and with
+# augment.ceiling_copies ceiling.npz and runs/ceiling_f100_sSEED. results/augment/summary.json
+# and accuracy.png gather them.
+
+
+wildcard_constraints:
+    std=alternatives(AUGMENT_STANDARDS),
+    acat=alternatives(AUGMENT_CATEGORIES),
+
+
+rule augment_real_split:
+    input:
+        source=lambda wc: augment_checked(augment_real_source()),
+    output:
+        directory("results/augment/real_split"),
+    params:
+        real=AUGMENT["real"],
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    log:
+        "logs/augment/real_split.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/augment_real_split.py"
+
+
+rule augment_tests:
+    input:
+        unpack(augment_tests_inputs),
+    output:
+        directory("results/augment/tests/{acat}"),
+    params:
+        test_seed=AUGMENT["test_seed"],
+        test_count=AUGMENT["test_count"],
+        max_removed=AUGMENT["max_removed"],
+        points=AUGMENT["points"],
+        seed=config["seed"],
+        shown=48,
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    log:
+        "logs/augment/{acat}/tests.log",
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/augment_tests.py"
 
 
 rule augment_evolution:
     input:
+        unpack(augment_standard_inputs),
         models=lambda wc: augment_checked(EVOLUTION_MODELS),
     output:
-        directory("results/augment/{acat}/evolution"),
-    wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
+        directory("results/augment/{std}/{acat}/evolution"),
     params:
         parents=lambda wc: AUGMENT_PARENTS[wc.acat],
         settings=lambda wc: augment_evolution_settings(wc.acat),
@@ -23,9 +70,9 @@ rule augment_evolution:
         mem_mb=2000,
         runtime=60,
     log:
-        "logs/augment/{acat}/evolution.log",
+        "logs/augment/{std}/{acat}/evolution.log",
     benchmark:
-        "benchmarks/augment/{acat}/evolution.tsv"
+        "benchmarks/augment/{std}/{acat}/evolution.tsv"
     conda:
         "../envs/fame.yaml"
     script:
@@ -34,21 +81,14 @@ rule augment_evolution:
 
 rule augment_sets:
     input:
-        library=lambda wc: augment_checked(f"results/library/{wc.acat}"),
-        evolution="results/augment/{acat}/evolution",
+        unpack(augment_standard_inputs),
+        evolution="results/augment/{std}/{acat}/evolution",
     output:
-        standard="results/augment/{acat}/standard.npz",
-        evolved="results/augment/{acat}/evolved.npz",
-        test="results/augment/{acat}/test.npz",
-        h5=expand("results/augment/{{acat}}/{name}.h5", name=["standard", "evolved", "test"]),
-        test_shapes=directory("results/augment/{acat}/test"),
-        summary="results/augment/{acat}/sets.json",
-    wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
+        standard="results/augment/{std}/{acat}/standard.npz",
+        evolved="results/augment/{std}/{acat}/evolved.npz",
+        h5=expand("results/augment/{{std}}/{{acat}}/{name}.h5", name=["standard", "evolved"]),
+        summary="results/augment/{std}/{acat}/sets.json",
     params:
-        test_seed=AUGMENT["test_seed"],
-        test_count=AUGMENT["test_count"],
-        max_removed=AUGMENT["max_removed"],
         min_score=AUGMENT["evolved_min_score"],
         points=AUGMENT["points"],
         seed=config["seed"],
@@ -56,7 +96,7 @@ rule augment_sets:
         mem_mb=2000,
         runtime=20,
     log:
-        "logs/augment/{acat}/sets.log",
+        "logs/augment/{std}/{acat}/sets.log",
     conda:
         "../envs/fame.yaml"
     script:
@@ -65,14 +105,13 @@ rule augment_sets:
 
 rule augment_train:
     input:
-        standard="results/augment/{acat}/standard.npz",
-        evolved="results/augment/{acat}/evolved.npz",
-        test="results/augment/{acat}/test.npz",
+        standard="results/augment/{std}/{acat}/standard.npz",
+        evolved="results/augment/{std}/{acat}/evolved.npz",
+        tests="results/augment/tests/{acat}",
     output:
-        model="results/augment/{acat}/runs/f{pct}_s{tseed}.pt",
-        result="results/augment/{acat}/runs/f{pct}_s{tseed}.json",
+        model="results/augment/{std}/{acat}/runs/f{pct}_s{tseed}.pt",
+        result="results/augment/{std}/{acat}/runs/f{pct}_s{tseed}.json",
     wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
         pct="[0-9]+",
         tseed="[0-9]+",
     params:
@@ -83,9 +122,9 @@ rule augment_train:
         mem_mb=3000,
         runtime=30,
     log:
-        "logs/augment/{acat}/f{pct}_s{tseed}.log",
+        "logs/augment/{std}/{acat}/f{pct}_s{tseed}.log",
     benchmark:
-        "benchmarks/augment/{acat}/f{pct}_s{tseed}.tsv"
+        "benchmarks/augment/{std}/{acat}/f{pct}_s{tseed}.tsv"
     conda:
         "../envs/fame.yaml"
     script:
@@ -94,13 +133,12 @@ rule augment_train:
 
 rule augment_ceiling_set:
     input:
-        library=lambda wc: augment_checked(f"results/library/{wc.acat}"),
+        unpack(augment_standard_inputs),
+        tests="results/augment/tests/{acat}",
     output:
-        ceiling="results/augment/{acat}/ceiling.npz",
-        h5="results/augment/{acat}/ceiling.h5",
-        summary="results/augment/{acat}/ceiling.json",
-    wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
+        ceiling="results/augment/{std}/{acat}/ceiling.npz",
+        h5="results/augment/{std}/{acat}/ceiling.h5",
+        summary="results/augment/{std}/{acat}/ceiling.json",
     params:
         copies=AUGMENT["ceiling_copies"],
         max_removed=AUGMENT["max_removed"],
@@ -110,7 +148,7 @@ rule augment_ceiling_set:
         mem_mb=2000,
         runtime=20,
     log:
-        "logs/augment/{acat}/ceiling.log",
+        "logs/augment/{std}/{acat}/ceiling.log",
     conda:
         "../envs/fame.yaml"
     script:
@@ -121,30 +159,30 @@ rule augment_ceiling_set:
 # it added (pct is 100).
 use rule augment_train as augment_ceiling_train with:
     input:
-        standard="results/augment/{acat}/standard.npz",
-        evolved="results/augment/{acat}/ceiling.npz",
-        test="results/augment/{acat}/test.npz",
+        standard="results/augment/{std}/{acat}/standard.npz",
+        evolved="results/augment/{std}/{acat}/ceiling.npz",
+        tests="results/augment/tests/{acat}",
     output:
-        model="results/augment/{acat}/runs/ceiling_f{pct}_s{tseed}.pt",
-        result="results/augment/{acat}/runs/ceiling_f{pct}_s{tseed}.json",
+        model="results/augment/{std}/{acat}/runs/ceiling_f{pct}_s{tseed}.pt",
+        result="results/augment/{std}/{acat}/runs/ceiling_f{pct}_s{tseed}.json",
     log:
-        "logs/augment/{acat}/ceiling_f{pct}_s{tseed}.log",
+        "logs/augment/{std}/{acat}/ceiling_f{pct}_s{tseed}.log",
     benchmark:
-        "benchmarks/augment/{acat}/ceiling_f{pct}_s{tseed}.tsv"
+        "benchmarks/augment/{std}/{acat}/ceiling_f{pct}_s{tseed}.tsv"
 
 
 rule augment_models:
     input:
-        baseline=lambda wc: augment_run(wc.acat, AUGMENT["fractions"][0], AUGMENT["seeds"][0]),
-        augmented=lambda wc: augment_run(wc.acat, AUGMENT["fractions"][-1], AUGMENT["seeds"][0]),
+        baseline=lambda wc: augment_run(wc.std, wc.acat, AUGMENT["fractions"][0],
+                                        AUGMENT["seeds"][0]),
+        augmented=lambda wc: augment_run(wc.std, wc.acat, AUGMENT["fractions"][-1],
+                                         AUGMENT["seeds"][0]),
     output:
-        baseline="results/augment/{acat}/baseline.pt",
-        augmented="results/augment/{acat}/augmented.pt",
-    wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
+        baseline="results/augment/{std}/{acat}/baseline.pt",
+        augmented="results/augment/{std}/{acat}/augmented.pt",
     localrule: True
     log:
-        "logs/augment/{acat}/models.log",
+        "logs/augment/{std}/{acat}/models.log",
     conda:
         "../envs/fame.yaml"
     script:
@@ -153,31 +191,26 @@ rule augment_models:
 
 rule augment_figures:
     input:
-        baseline="results/augment/{acat}/baseline.pt",
-        augmented="results/augment/{acat}/augmented.pt",
-        evolved="results/augment/{acat}/evolved.npz",
-        test="results/augment/{acat}/test.npz",
-        test_shapes="results/augment/{acat}/test",
-        evolution="results/augment/{acat}/evolution",
+        baseline="results/augment/{std}/{acat}/baseline.pt",
+        augmented="results/augment/{std}/{acat}/augmented.pt",
+        evolved="results/augment/{std}/{acat}/evolved.npz",
+        tests="results/augment/tests/{acat}",
+        evolution="results/augment/{std}/{acat}/evolution",
     output:
-        segmentations=report("results/augment/{acat}/segmentations.png",
+        segmentations=report("results/augment/{std}/{acat}/segmentations.png",
                              caption="../report/augment_segmentations.rst",
-                             category="Augmentation", subcategory="{acat}"),
-        shown="results/augment/{acat}/segmentations.json",
-        evolved=report("results/augment/{acat}/evolved.png",
+                             category="Augmentation", subcategory="{std} {acat}"),
+        shown="results/augment/{std}/{acat}/segmentations.json",
+        evolved=report("results/augment/{std}/{acat}/evolved.png",
                        caption="../report/augment_sets.rst", category="Augmentation",
-                       subcategory="{acat}"),
-        test=report("results/augment/{acat}/test.png", caption="../report/augment_sets.rst",
-                    category="Augmentation", subcategory="{acat}"),
-    wildcard_constraints:
-        acat=alternatives(AUGMENT_CATEGORIES),
+                       subcategory="{std} {acat}"),
     params:
         shown=48,
     resources:
         mem_mb=2000,
         runtime=20,
     log:
-        "logs/augment/{acat}/figures.log",
+        "logs/augment/{std}/{acat}/figures.log",
     conda:
         "../envs/fame.yaml"
     script:
@@ -186,8 +219,8 @@ rule augment_figures:
 
 rule augment_summary:
     input:
-        runs=[augment_run(c, f, s).replace(".pt", ".json") for c in AUGMENT_CATEGORIES
-              for f in AUGMENT["fractions"] for s in AUGMENT["seeds"]],
+        runs=[augment_run(s, c, f, t).replace(".pt", ".json") for s, c in AUGMENT_PAIRS
+              for f in AUGMENT["fractions"] for t in AUGMENT["seeds"]],
         ceiling=augment_ceiling_results(),
     output:
         summary="results/augment/summary.json",

@@ -209,14 +209,26 @@ def evolution_targets():
 
 # ------------------------------------------------------------------ augmentation
 from fame.augment.experiment import fraction_name
+from fame.augment.real import real_source
+from fame.errors import FameError
 
 AUGMENT = config["augment"]
 AUGMENT_CATEGORIES = sorted(AUGMENT["populations"])
+AUGMENT_STANDARDS = AUGMENT["standard"]
+AUGMENT_REAL_CATEGORY = AUGMENT["real"]["category"]
+# The experiments: (standard set, category), the real standard set for its category only.
+AUGMENT_PAIRS = [(s, c) for s in AUGMENT_STANDARDS for c in AUGMENT_CATEGORIES
+                 if s == "library" or c == AUGMENT_REAL_CATEGORY]
 AUGMENT_PARENTS = {
     c: resolve_parents(p["parents"], set(), AUGMENT["library_seed"],
                        f"config [augment/populations/{c}]")
     for c, p in AUGMENT["populations"].items()
 }
+try:  # the real labelled shapes, where there are any (needed by the real standard set)
+    AUGMENT_REAL_SOURCE, _augment_real_error = str(real_source(AUGMENT["real"]["source"],
+                                                               REAL["root"])), None
+except FameError as _exc:
+    AUGMENT_REAL_SOURCE, _augment_real_error = None, str(_exc)
 
 
 def augment_checked(files):
@@ -226,6 +238,14 @@ def augment_checked(files):
         if c not in config["library"]["kinds"]:
             raise ValueError(f"config [augment/populations/{c}]: the standard set is the "
                              f"library's {c} shapes, but library.kinds does not list {c}")
+    if "real" in AUGMENT_STANDARDS:
+        if AUGMENT_REAL_CATEGORY not in AUGMENT_CATEGORIES:
+            raise ValueError(f"config [augment/real/category]: {AUGMENT_REAL_CATEGORY} has no "
+                             f"population in augment.populations ({', '.join(AUGMENT_CATEGORIES)})"
+                             "; the real standard set evolves one")
+        if AUGMENT_REAL_SOURCE is None:
+            raise ValueError(f"config [augment/standard]: the real standard set needs real "
+                             f"labelled shapes: {_augment_real_error}")
     if AUGMENT["library_seed"] == config["library"]["seed"]:
         raise ValueError(f"config [augment/library_seed]: {AUGMENT['library_seed']} is the "
                          "library seed of the standard set and the models; the populations need "
@@ -235,6 +255,33 @@ def augment_checked(files):
                          "the standard set or of the populations; test shapes must be apart from "
                          "both")
     return files
+
+
+def augment_real_source():
+    """The real labelled shapes' folder (checked by augment_checked)."""
+    return AUGMENT_REAL_SOURCE or []
+
+
+def augment_has_real(category):
+    """Whether ``category`` is measured on real partial shapes: the real shapes' category,
+    when there are real shapes."""
+    return category == AUGMENT_REAL_CATEGORY and AUGMENT_REAL_SOURCE is not None
+
+
+def augment_tests_inputs(wc):
+    """The test sets' inputs: the real split, for the category of the real shapes."""
+    return {"split": "results/augment/real_split"} if augment_has_real(wc.acat) else {}
+
+
+def augment_standard_inputs(wc):
+    """The standard set's folder: the library's shapes of the category, or the real split."""
+    augment_checked([])
+    if wc.std == "library":
+        return {"library": f"results/library/{wc.acat}"}
+    if wc.acat != AUGMENT_REAL_CATEGORY:
+        raise ValueError(f"config [augment/standard]: the real standard set has "
+                         f"{AUGMENT_REAL_CATEGORY} shapes only, not {wc.acat}")
+    return {"split": "results/augment/real_split"}
 
 
 def augment_evolution_settings(category):
@@ -249,22 +296,23 @@ def augment_evolution_settings(category):
             "fraction": config["diversity"]["fraction"], "rank_by": config["gallery"]["rank_by"]}
 
 
-def augment_run(category, fraction, seed):
+def augment_run(standard, category, fraction, seed):
     """The model file of one training of the experiment."""
-    return f"results/augment/{category}/runs/{fraction_name(fraction)}_s{seed}.pt"
+    return f"results/augment/{standard}/{category}/runs/{fraction_name(fraction)}_s{seed}.pt"
 
 
 def augment_ceiling_results():
     """The result files of the ceiling's trainings (none unless augment.ceiling_copies > 0)."""
     if not AUGMENT["ceiling_copies"]:
         return []
-    return expand("results/augment/{c}/runs/ceiling_{f}_s{s}.json", c=AUGMENT_CATEGORIES,
-                  f=fraction_name(1.0), s=AUGMENT["seeds"])
+    return [f"results/augment/{s}/{c}/runs/ceiling_{fraction_name(1.0)}_s{t}.json"
+            for s, c in AUGMENT_PAIRS for t in AUGMENT["seeds"]]
 
 
 def augment_targets():
-    """The experiment's summary, plot, kept models and figures."""
-    per = expand("results/augment/{c}/{name}", c=AUGMENT_CATEGORIES,
-                 name=["baseline.pt", "augmented.pt", "segmentations.png", "evolved.png",
-                       "test.png", "sets.json"])
-    return ["results/augment/summary.json", "results/augment/accuracy.png", *per]
+    """The experiment's summary, plot, kept models, figures and test sets."""
+    per = [f"results/augment/{s}/{c}/{name}" for s, c in AUGMENT_PAIRS
+           for name in ["baseline.pt", "augmented.pt", "segmentations.png", "evolved.png",
+                        "sets.json"]]
+    tests = expand("results/augment/tests/{c}", c=sorted({c for _, c in AUGMENT_PAIRS}))
+    return ["results/augment/summary.json", "results/augment/accuracy.png", *per, *tests]

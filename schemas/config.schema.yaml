@@ -376,11 +376,12 @@ properties:
   augment:
     type: object
     description: >-
-      The data-augmentation experiment (seed section 6.2; target `augment`): per category, a
-      population evolved under its functionality, PointNet trained on the standard set alone and
-      with shares of the evolved shapes, label accuracy on partial test shapes. Every key has a
-      default; the evolution settings not listed here (method, width, max_units, shard_size,
-      group_max_added, seed) are the evolution section's.
+      The data-augmentation experiment (seed section 6.2; target `augment`): per standard set
+      and category, a population evolved under the category's functionality, PointNet trained
+      on the standard set alone and with shares of the evolved shapes, label accuracy on
+      partial test shapes (real ones where there are real labelled shapes, and procedural
+      ones). Every key has a default; the evolution settings not listed here (method, width,
+      max_units, shard_size, group_max_added, seed) are the evolution section's.
     additionalProperties: false
     default: {}
     properties:
@@ -421,13 +422,64 @@ properties:
             constraints: [sitting]
             generations: 3
             crossovers: 200
-          table:
-            parents: [table_0000, table_0001, table_0002, table_0003, table_0004, table_0005,
-                      table_0006, table_0007, table_0008, table_0009, desk_0000, desk_0001,
-                      stool_0000, bench_0000, tv_bench_0000]
-            constraints: [placement]
-            generations: 3
-            crossovers: 200
+      standard:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [library, real]}
+        default: [library, real]
+        description: >-
+          The standard sets, each an experiment of its own: `library`, the library's shapes of
+          each population's category (library.seed); `real`, the standard shapes of the real
+          split (augment.real), whose population also breeds from real standard shapes. Both
+          are measured on the same test shapes.
+      real:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >-
+          The real labelled shapes (a folder of model folders beside a truth.json), imported
+          and split once by shape into standard, validation and test shapes
+          (results/augment/real_split). Where there are any, the category's trainings are
+          measured on the real validation and test shapes made partial; without them (no
+          real-data folder and no source) only on procedural ones, and the real standard set
+          cannot run.
+        properties:
+          source:
+            type: [string, "null"]
+            default: null
+            description: >-
+              The folder of real model folders; null takes coseg_chairs in the real-data folder
+              (models.real.root, FAME_REALDATA, or shared/realdata beside the repository).
+          category:
+            type: string
+            enum: [chair, table]
+            default: chair
+            description: The real shapes' category (imported as it).
+          split_seed:
+            type: integer
+            minimum: 0
+            default: 0
+            description: Seed of the one shuffle that splits the real shapes.
+          validation:
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.2
+            description: Share of the real shapes in the validation set (design choices).
+          test:
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.5
+            description: Share of the real shapes in the test set (measured once); the rest is the standard set.
+          parents:
+            type: integer
+            minimum: 0
+            default: 8
+            description: >-
+              Real standard shapes added to the real standard set's population's parents: the
+              first this many of the standard set whose relation graph is connected.
       deletions:
         type: boolean
         default: true
@@ -459,7 +511,7 @@ properties:
         type: integer
         minimum: 1
         default: 40
-        description: Partial test shapes per category.
+        description: Procedural partial test shapes per category (library seed test_seed).
       max_removed:
         type: integer
         minimum: 1
@@ -468,13 +520,14 @@ properties:
       ceiling_copies:
         type: integer
         minimum: 0
-        default: 0
+        default: 2
         description: >-
           When above 0, also train the ceiling once per seed: the standard set plus this many
-          partial copies of each of its shapes, parts removed as the test shapes' are
-          (results/augment/CATEGORY/ceiling.npz, runs/ceiling_f100_sSEED); summary.json gets
-          `ceiling` per category and accuracy.png a dashed line. It bounds what any added set can
-          gain, as it is the test set's own distribution. 0 trains no ceiling.
+          partial copies of each of its shapes, parts removed as the test shapes' are, and as
+          many single views where the test shapes include views
+          (results/augment/STD/CATEGORY/ceiling.npz, runs/ceiling_f100_sSEED); summary.json gets
+          `ceiling` per experiment and accuracy.png a dashed line. It bounds what any added set
+          can gain, as it is the test shapes' own distribution. 0 trains no ceiling.
       points:
         type: integer
         minimum: 16
@@ -485,8 +538,11 @@ properties:
         minItems: 2
         uniqueItems: true
         items: {type: number, minimum: 0, maximum: 1}
-        default: [0, 0.25, 0.5, 0.75, 1]
-        description: Shares of the evolved set added to the standard set (nested subsets); the first is the baseline, the last the augmented model.
+        default: [0, 0.5, 1]
+        description: >-
+          Shares of the evolved set added to the standard set (nested subsets); the first is
+          the baseline, the last the augmented model. The thesis's figure has 0, 0.25, 0.5,
+          0.75, 1 (two more trainings per seed and experiment).
       seeds:
         type: array
         minItems: 1

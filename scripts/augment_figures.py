@@ -1,20 +1,24 @@
-"""Snakemake adapter: a category's segmentation figure and its training and test galleries."""
+"""Snakemake adapter: the segmentation figure and the evolved set's gallery of one standard
+set and category."""
 from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.atomic import write_json
-    from fame.augment.experiment import sets_gallery, segmentation_sheet
+    from pathlib import Path
 
-    shown = segmentation_sheet(smk.input.test_shapes, smk.input.test,
+    from fame.atomic import write_json
+    from fame.augment.experiment import read_tests
+    from fame.augment.figures import segmentation_sheet, sets_gallery
+
+    tests = Path(smk.input.tests)
+    primary = next(iter(read_tests(tests)["evaluations"].values()))
+    shown = segmentation_sheet(tests / "shapes", [tests / f"{s}.npz" for s in primary],
                                {"standard": smk.input.baseline,
                                 "augmented": smk.input.augmented}, smk.output.segmentations)
     write_json(smk.output.shown, shown)
     log(f"segmentations of {', '.join(shown['shown'])}")
-    sets_gallery(smk.input.evolved, smk.input.evolution, smk.output.evolved, smk.params.shown,
+    sets_gallery([smk.input.evolved], smk.input.evolution, smk.output.evolved, smk.params.shown,
                  "evolved training shapes")
-    sets_gallery(smk.input.test, smk.input.test_shapes, smk.output.test, smk.params.shown,
-                 "partial test shapes")
 
 
 run(snakemake, job)  # noqa: F821

@@ -1,15 +1,15 @@
-"""Snakemake adapter: a category's standard, evolved and partial test cloud sets."""
+"""Snakemake adapter: the standard and evolved cloud sets of one standard set and category."""
 from fame.workflow import run
 
 
 def job(smk, log):
     from fame.atomic import write_json
-    from fame.augment.experiment import write_sets
+    from fame.augment.experiment import standard_set, write_sets
 
-    p = smk.params
-    summary = write_sets(smk.wildcards.acat, smk.input.library, smk.input.evolution, smk.output,
-                         p.test_seed, p.test_count, p.max_removed, p.points, p.seed, log,
-                         p.min_score)
+    p, std = smk.params, smk.wildcards.std
+    shapes = standard_set(std, smk.input.get("library"), smk.input.get("split"))
+    summary = write_sets(smk.wildcards.acat, std, shapes, smk.input.evolution, smk.output,
+                         p.points, p.seed, log, p.min_score)
     write_json(smk.output.summary, summary)
 
 

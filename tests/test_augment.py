@@ -10,8 +10,12 @@ import pytest
 from cli import run
 from fame.augment.classes import CLASSES, NO_CLASS, class_names, part_class, part_classes
 from fame.augment.clouds import cloud_set, read_set, write_set
-from fame.augment.experiment import CLASS_COLOURS, evolved_shapes, subset, summarise
-from fame.augment.partial import partial_copies, partial_shape
+from fame.augment.experiment import evolved_shapes, subset
+from fame.augment.figures import CLASS_COLOURS
+from fame.augment.partial import (partial_copies, partial_shape, view_camera, view_cloud,
+                                  view_cloud_set, visible_from)
+from fame.augment.real import split_ids
+from fame.augment.summary import summarise
 from fame.functionality.search_space import shape_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
 from fame.errors import FameError
@@ -189,28 +193,86 @@ def test_metrics_count_only_labelled_points():
     m = metrics(pred, truth, ["a", "b"])
     assert m["accuracy"] == pytest.approx(2 / 3, abs=1e-4) and m["points"] == 3
     assert m["iou"] == {"a": 0.5, "b": 0.5}
+    assert m["present"] == ["a", "b"] and m["miou"] == 0.5 and m["absent_predicted"] == 0
 
 
-def test_summary_gives_mean_and_spread_per_fraction():
-    runs = [{"category": "chair", "fraction": f, "seed": s, "accuracy": a, "iou": {"seat": a},
-             "evolved_shapes": int(f * 8), "standard_shapes": 30, "test_shapes": 40}
-            for f, s, a in [(0, 0, 0.7), (0, 1, 0.8), (1, 0, 0.85), (1, 1, 0.85)]]
-    s = summarise(runs)["categories"]["chair"]
-    assert s["fractions"] == [0, 1] and s["seeds"] == [0, 1]
+def test_a_class_the_test_shapes_lack_counts_as_wrong_and_stays_out_of_the_mean_iou():
+    # a chair without arms: one of its seat points predicted as an arm (class 2)
+    pred = np.array([[0, 1, 2, 1]])
+    truth = np.array([[0, 1, 1, 1]])
+    m = metrics(pred, truth, ["back", "seat", "arm"])
+    assert m["accuracy"] == 0.75 and m["present"] == ["back", "seat"]
+    assert m["iou"]["arm"] == 0.0 and m["miou"] == pytest.approx((1 + 2 / 3) / 2, abs=1e-4)
+    assert m["absent_predicted"] == 0.25
+
+
+def _run(fraction, seed, acc, std="library", name="test"):
+    e = {"accuracy": acc, "iou": {"seat": acc}, "miou": acc, "shapes": 40,
+         "sets": {f"{name}_removed": {"accuracy": acc}}}
+    return {"standard": std, "category": "chair", "fraction": fraction, "seed": seed,
+            "primary": name, "accuracy": acc, "evolved_shapes": int(fraction * 8),
+            "standard_shapes": 30, "evaluations": {name: e, "procedural": {**e, "sets": {}}}}
+
+
+def test_summary_gives_mean_and_spread_per_fraction_and_evaluation():
+    runs = [_run(f, s, a) for f, s, a in [(0, 0, 0.7), (0, 1, 0.8), (1, 0, 0.85), (1, 1, 0.85)]]
+    runs += [_run(f, 0, a, std="real") for f, a in [(0, 0.6), (1, 0.7)]]
+    out = summarise(runs)["standard_sets"]
+    s = out["library"]["chair"]
+    assert s["fractions"] == [0, 1] and s["seeds"] == [0, 1] and s["primary"] == "test"
     assert s["accuracy_mean"] == [0.75, 0.85] and s["accuracy_std"] == [0.05, 0.0]
     assert s["gain"] == pytest.approx(0.1)
-    assert "ceiling" not in s
+    assert set(s["evaluations"]) == {"test", "procedural"}
+    assert s["evaluations"]["test"]["sets"] == {"test_removed": [0.75, 0.85]}
+    assert s["evaluations"]["test"]["miou_mean"] == [0.75, 0.85]
+    assert s["evolved_shapes"] == [0, 8] and "ceiling" not in s
+    assert out["real"]["chair"]["gain"] == pytest.approx(0.1)
 
 
 def test_summary_adds_the_ceiling_when_it_was_trained():
-    runs = [{"category": "chair", "fraction": f, "seed": 0, "accuracy": a, "iou": {"seat": a},
-             "evolved_shapes": int(f * 8), "standard_shapes": 30, "test_shapes": 40}
-            for f, a in [(0, 0.7), (1, 0.8)]]
-    ceiling = [{**runs[1], "seed": s, "accuracy": a, "evolved_shapes": 120}
-               for s, a in [(1, 0.96), (0, 0.9)]]
-    c = summarise(runs, ceiling)["categories"]["chair"]["ceiling"]
-    assert c == {"accuracy": [0.9, 0.96], "accuracy_mean": 0.93, "accuracy_std": 0.03,
-                 "shapes": 120}
+    runs = [_run(f, 0, a) for f, a in [(0, 0.7), (1, 0.8)]]
+    ceiling = [{**_run(1, s, a), "evolved_shapes": 120} for s, a in [(1, 0.96), (0, 0.9)]]
+    c = summarise(runs, ceiling)["standard_sets"]["library"]["chair"]["ceiling"]
+    assert c["shapes"] == 120
+    assert c["evaluations"]["test"] == {"accuracy": [0.9, 0.96], "accuracy_mean": 0.93,
+                                        "accuracy_std": 0.03}
+
+
+def test_the_real_split_is_fixed_by_its_seed_and_never_empty():
+    ids = [f"chair_{i:03d}" for i in range(20)]
+    a = split_ids(ids, 0, 0.2, 0.5)
+    assert [len(a[k]) for k in ("standard", "validation", "test")] == [6, 4, 10]
+    assert sorted(a["standard"] + a["validation"] + a["test"]) == ids
+    assert split_ids(list(reversed(ids)), 0, 0.2, 0.5) == a  # the order given does not matter
+    assert split_ids(ids, 1, 0.2, 0.5) != a
+    with pytest.raises(FameError, match="leaves standard empty"):
+        split_ids(ids, 0, 0.5, 0.5)
+    with pytest.raises(FameError, match="leaves validation empty"):
+        split_ids(ids[:3], 0, 0.1, 0.3)
+    with pytest.raises(FameError, match="outside"):
+        split_ids(ids, 0, 1.5, 0.2)
+
+
+def test_a_single_view_sees_the_near_side_and_not_what_lies_behind_it(chairs):
+    from fame.shape import Shape
+    import trimesh
+
+    box = trimesh.creation.box((1.0, 1.0, 1.0))
+    shape = Shape.from_part_meshes("box", ["chair"], [Part(0, "seat", "sitting")], [box])
+    camera = np.array([0.0, 0.0, 5.0])
+    top, bottom = np.array([[0.1, 0.2, 0.5]]), np.array([[0.1, 0.2, -0.5]])
+    assert visible_from(shape, np.vstack([top, bottom]), camera).tolist() == [True, False]
+    # a chair's view keeps fewer than all its points, the same ones for the same seed
+    points, labels, seen = view_cloud(chairs[0], "chair", 512, seed=7)
+    assert points.shape == (512, 3) and labels.shape == (512,) and 0.1 < seen < 0.9
+    again = view_cloud(chairs[0], "chair", 512, seed=7)
+    assert np.array_equal(points, again[0])
+    cam = view_camera(chairs[0], 7)
+    assert cam[2] > chairs[0].vertices[:, 2].max() * 0.1  # above the floor
+    assert visible_from(chairs[0], points, cam).all()
+    data = view_cloud_set(chairs[:2], "chair", 128, seed=3, suffix="_view1")
+    assert data["shape_ids"].tolist() == [f"{s.id}_view1" for s in chairs[:2]]
+    assert data["points"].shape == (2, 128, 3) and data["seen"].shape == (2,)
 
 
 def test_export_train_and_segment_commands(chairs, tmp_path, capsys):

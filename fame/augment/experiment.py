@@ -1,23 +1,36 @@
-"""The data-augmentation experiment of the thesis's section 6.2.
+"""The data-augmentation experiment of the thesis's section 6.2: its cloud sets and trainings.
 
-Per category (chairs, tables):
+Per category (chairs; tables too when configured) and per **standard set**
+(``augment.standard``):
 
-* the **standard set**: the procedural library's shapes of the category
+* ``library``: the procedural library's shapes of the category
   (``results/library/CATEGORY``, library seed 0);
-* the **evolved set**: every ranked offspring (after the diversity selection)
-  of all generations of a population evolved under the category's
-  functionality constraints, labels carried from the parents' parts (or only
-  those whose whole shape scores at least ``augment.evolved_min_score`` for
-  the category, :func:`evolved_shapes`);
-* the **test set**: library shapes of another seed with random parts removed
-  (:mod:`fame.augment.partial`);
-* PointNet trained on the standard set alone and with 25, 50, 75 and 100% of
-  the evolved set added (nested subsets of one fixed shuffle), once per seed,
-  and its label accuracy on the partial test shapes;
-* optionally (``augment.ceiling_copies``), the **ceiling**: PointNet trained on
-  the standard set plus partial copies of its own shapes, removed as the test
-  shapes' are (:func:`write_ceiling_set`). It is trained on the test set's own
-  distribution, so it bounds what any added set of shapes could gain.
+* ``real``: the real standard shapes of one split of real labelled shapes
+  (:mod:`fame.augment.real`; the COSEG chairs by default).
+
+The **evolved set** is every ranked offspring (after the diversity selection)
+of all generations of a population evolved under the category's
+functionality constraints, labels carried from the parents' parts
+(:func:`evolved_shapes`). The ``real`` standard set's population breeds from
+real standard shapes as well as the library parents.
+
+The **test shapes** (:func:`write_tests`) are the same for both standard sets:
+
+* ``test``: the real split's test shapes made partial in two ways, one or two
+  units removed (:func:`fame.augment.partial.partial_shape`) and what a single
+  view sees (:func:`fame.augment.partial.view_cloud`), measured once;
+* ``validation``: the split's validation shapes, made partial the same ways,
+  on which design choices are made;
+* ``procedural``: library shapes of another seed with units removed (the
+  experiment's test shapes before real ones existed), a second row.
+
+PointNet is trained on the standard set alone and with shares of the evolved
+set added (nested subsets of one fixed shuffle), once per seed, and every
+training is measured on every test set (:func:`train_run`). The **ceiling**
+(``augment.ceiling_copies``) trains on the standard set plus partial copies of
+its own shapes, made as the test shapes are (:func:`write_ceiling_set`): it
+has seen the test shapes' own distribution, so it bounds what any added set
+of shapes could gain.
 """
 
 from __future__ import annotations
@@ -30,20 +43,24 @@ import numpy as np
 from ..errors import FameError
 
 #: Shares of the evolved set added to the standard set (the thesis's figure 6.10).
-FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0)
+FRACTIONS = (0.0, 0.5, 1.0)
 #: Seed of the one shuffle of the evolved set from which the nested subsets are taken.
 SUBSET_SEED = 0
 #: Offset of each cloud set's sampling seed, so that no two sets share a point pattern.
-SAMPLING_OFFSETS = {"standard": 0, "evolved": 100000, "test": 200000, "ceiling": 300000}
+SAMPLING_OFFSETS = {"standard": 0, "evolved": 100000, "procedural": 200000, "ceiling": 300000,
+                    "validation_removed": 400000, "validation_view": 500000,
+                    "test_removed": 600000, "test_view": 700000, "ceiling_view": 800000}
 #: Removal seeds of the ceiling set's partial copies (far from ``test_seed * 100000 + i``).
 CEILING_SEED = 10 ** 9
-#: Colour of each segmentation class in the figures (the Okabe-Ito palette; a seat in the
-#: sitting label's colour, a back in leaning's, a leg in support's, a top in placement's).
-CLASS_COLOURS = {"back": (0.337, 0.706, 0.914), "seat": (0.902, 0.624, 0.0),
-                 "leg": (0.435, 0.498, 0.580), "arm": (0.835, 0.369, 0.0),
-                 "top": (0.0, 0.620, 0.451)}
-#: Colour of points without class.
-NO_CLASS_COLOUR = (0.8, 0.8, 0.8)
+#: Removal (and view) seeds of the real validation and test shapes: base + shape index.
+REAL_SEEDS = {"validation": 2 * 10 ** 9, "test": 3 * 10 ** 9}
+#: The evaluations of a training: name -> the cloud sets pooled into it, and how they are
+#: partial. The first present is the experiment's headline figure.
+EVALUATIONS = {"test": ("test_removed", "test_view"),
+               "validation": ("validation_removed", "validation_view"),
+               "procedural": ("procedural",)}
+#: The standard sets ``augment.standard`` may name.
+STANDARD_SETS = ("library", "real")
 
 
 def fraction_name(fraction: float) -> str:
@@ -143,25 +160,51 @@ def subset(count: int, fraction: float) -> np.ndarray:
     return np.sort(order[:round(fraction * count)])
 
 
-def train_run(standard, evolved, test, fraction: float, seed: int, settings, device=None,
+def standard_set(standard: str, library_dir=None, split_dir=None) -> list:
+    """The shapes of a standard set: the library folder's (``library``) or the real split's
+    standard shapes (``real``).
+
+    Raises
+    ------
+    FameError
+        For an unknown standard set, or one whose folder is not given.
+    """
+    from .real import split_shapes
+
+    if standard not in STANDARD_SETS:
+        raise FameError(f"unknown standard set {standard!r}; expected one of "
+                        f"{', '.join(STANDARD_SETS)}", "config", "augment/standard")
+    folder = library_dir if standard == "library" else split_dir
+    if folder is None:
+        raise FameError(f"the {standard} standard set needs its folder")
+    return standard_shapes(folder) if standard == "library" else split_shapes(folder, "standard")
+
+
+def train_run(standard, evolved, tests_dir, fraction: float, seed: int, settings, device=None,
               log=None):
-    """One training of the experiment and its accuracy on the test set.
+    """One training of the experiment and its accuracy on every test set.
 
     Parameters
     ----------
-    standard, evolved, test : path
-        The three cloud sets (``.npz``) of one category.
+    standard, evolved : path
+        The standard and the added cloud set (``.npz``) of one category.
+    tests_dir : path
+        The category's test sets (:func:`write_tests`).
 
     Returns
     -------
     (dict, dict)
-        The model record and the run's result (fraction, seed, set sizes, the
-        test metrics of :func:`fame.augment.pointnet.metrics`, seconds).
+        The model record and the run's result: fraction, seed, set sizes,
+        the evolved ids added, ``evaluations`` (name -> the metrics of
+        :func:`fame.augment.pointnet.metrics` over its pooled sets, and
+        ``sets``: the metrics of each set), ``primary`` (the headline
+        evaluation) with its ``accuracy`` and ``iou`` at the top level, and
+        the training record.
     """
     from .clouds import read_set
-    from .pointnet import matched_labels, metrics, predict, train
+    from .pointnet import matched_labels, train
 
-    std, evo, tst = (read_set(p, need_labels=True) for p in (standard, evolved, test))
+    std, evo = (read_set(p, need_labels=True) for p in (standard, evolved))
     classes = std["label_names"]
     pick = subset(len(evo["points"]), fraction)
     points = np.concatenate([std["points"], evo["points"][pick]])
@@ -169,183 +212,76 @@ def train_run(standard, evolved, test, fraction: float, seed: int, settings, dev
                                                            evo["label_names"], classes,
                                                            evolved)])
     model = train(points, labels, classes, std.get("category", ""), settings, seed, device, log)
-    predicted = predict(model, tst["points"], device=device)
-    truth = matched_labels(tst["labels"], tst["label_names"], classes, test)
-    result = {"category": std.get("category", ""), "fraction": fraction, "seed": seed,
+    evaluations = evaluate(model, tests_dir, device)
+    primary = next(iter(evaluations))
+    result = {"category": std.get("category", ""), "standard": str(std.get("standard", "")),
+              "fraction": fraction, "seed": seed,
               "standard_shapes": len(std["points"]), "evolved_shapes": int(len(pick)),
-              "evolved_ids": [evo["shape_ids"][i] for i in pick],
-              "test_shapes": len(tst["points"]), **metrics(predicted, truth, classes),
+              "evolved_ids": [evo["shape_ids"][i] for i in pick], "primary": primary,
+              "accuracy": evaluations[primary]["accuracy"], "iou": evaluations[primary]["iou"],
+              "test_shapes": evaluations[primary]["shapes"], "evaluations": evaluations,
               "training": model["training"]}
     if log:
-        log(f"{fraction_name(fraction)} seed {seed}: {len(points)} training shapes, test "
-            f"accuracy {result['accuracy']:.4f}, {model['training']['seconds']} s")
+        log(f"{fraction_name(fraction)} seed {seed}: {len(points)} training shapes; accuracy "
+            + ", ".join(f"{k} {v['accuracy']:.4f}" for k, v in evaluations.items())
+            + f"; {model['training']['seconds']} s")
     return model, result
 
 
-def summarise(runs, ceiling_runs=()) -> dict:
-    """``summary.json``: per category, the fractions and the mean and spread of accuracy.
-
-    Parameters
-    ----------
-    runs : list of dict
-        The results of :func:`train_run`.
-    ceiling_runs : list of dict, optional
-        The results of the ceiling's trainings (the standard set plus its
-        partial copies); a category with some gets ``ceiling``: its
-        ``accuracy`` per seed, ``accuracy_mean``, ``accuracy_std`` and
-        ``shapes`` (the partial copies added).
-    """
-    out = {}
-    for cat, rows in sorted(_by_category(runs).items()):
-        fractions = sorted({r["fraction"] for r in rows})
-        seeds = sorted({r["seed"] for r in rows})
-        acc = [[r["accuracy"] for r in rows if r["fraction"] == f] for f in fractions]
-        mean = [round(float(np.mean(a)), 4) for a in acc]
-        out[cat] = {"fractions": fractions, "seeds": seeds,
-                    "accuracy_mean": mean,
-                    "accuracy_std": [round(float(np.std(a)), 4) for a in acc],
-                    "accuracy": acc,
-                    "gain": round(mean[-1] - mean[0], 4),
-                    "evolved_shapes": [max(r["evolved_shapes"] for r in rows
-                                           if r["fraction"] == f) for f in fractions],
-                    "standard_shapes": rows[0]["standard_shapes"],
-                    "test_shapes": rows[0]["test_shapes"],
-                    "iou_mean": {f: _mean_iou([r for r in rows if r["fraction"] == f])
-                                 for f in (fractions[0], fractions[-1])}}
-    for cat, rows in sorted(_by_category(ceiling_runs).items()):
-        if cat in out:
-            acc = [r["accuracy"] for r in sorted(rows, key=lambda r: r["seed"])]
-            out[cat]["ceiling"] = {"accuracy": acc, "accuracy_mean": round(float(np.mean(acc)), 4),
-                                   "accuracy_std": round(float(np.std(acc)), 4),
-                                   "shapes": rows[0]["evolved_shapes"]}
-    return {"format": "fame-augment-summary/1", "categories": out}
-
-
-def _by_category(runs) -> dict:
-    cats = {}
-    for r in runs:
-        cats.setdefault(r["category"], []).append(r)
-    return cats
-
-
-def _mean_iou(rows) -> dict:
-    names = rows[0]["iou"]
-    return {n: round(float(np.mean([r["iou"][n] for r in rows if r["iou"][n] is not None])), 4)
-            if any(r["iou"][n] is not None for r in rows) else None for n in names}
-
-
-def plot_accuracy(summary: dict, png) -> None:
-    """Label accuracy on the partial test shapes against the share of evolved shapes added
-    (the thesis's figure 6.10), mean and standard deviation over the seeds."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..atomic import atomic_path
-
-    cats = summary["categories"]
-    fig, axes = plt.subplots(1, len(cats), figsize=(4.6 * len(cats), 3.8), squeeze=False)
-    for ax, (cat, s) in zip(axes[0], cats.items()):
-        x = [100 * f for f in s["fractions"]]
-        mean, std = np.array(s["accuracy_mean"]), np.array(s["accuracy_std"])
-        ax.errorbar(x, 100 * mean, yerr=100 * std, marker="o", capsize=4, color="tab:blue")
-        for f, accs in zip(x, s["accuracy"]):
-            ax.scatter([f] * len(accs), 100 * np.array(accs), s=10, color="tab:gray", zorder=3)
-        if "ceiling" in s:
-            c = s["ceiling"]
-            ax.axhline(100 * c["accuracy_mean"], ls="--", color="tab:green",
-                       label=f"ceiling: standard + {c['shapes']} partial copies "
-                             f"({100 * c['accuracy_mean']:.1f})")
-            ax.legend(fontsize=8, loc="lower right")
-        ax.set_xticks(x, [f"{v:.0f}%\n({n})" for v, n in zip(x, s["evolved_shapes"])])
-        ax.set_xlabel("evolved shapes added (count)")
-        ax.set_ylabel("label accuracy on partial test shapes (%)")
-        ax.set_title(f"{cat}: {s['standard_shapes']} standard shapes, {len(s['seeds'])} seeds; "
-                     f"gain {100 * s['gain']:+.1f}", fontsize=9)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    with atomic_path(png) as tmp:
-        fig.savefig(tmp, format="png", dpi=110)
-    plt.close(fig)
-
-
-def class_rgb(labels, classes) -> np.ndarray:
-    """``(n, 3)`` colours of class indices into ``classes`` (grey for no class)."""
-    table = np.array([*(CLASS_COLOURS[c] for c in classes), NO_CLASS_COLOUR])
-    return table[np.asarray(labels)]  # index -1 takes the last row
-
-
-def class_legend(classes) -> list:
-    """Legend entries ``(name, rgb)`` of the classes and of points without class."""
-    return [*((c, CLASS_COLOURS[c]) for c in classes), ("no class", NO_CLASS_COLOUR)]
-
-
-def cloud_sheet(shapes, points, labels, classes, png, title: str, captions=None,
-                tile: int = 220, columns: int | None = None) -> None:
-    """A contact sheet of shapes with their points coloured by class over a ghost of each."""
-    from ..render import render_sheet
-
-    overlays = [(p, class_rgb(lab, classes)) for p, lab in zip(points, labels)]
-    render_sheet(shapes, png, columns=columns, tile=tile, title=title, captions=captions,
-                 overlays=overlays, legend=class_legend(classes))
-
-
-def segmentation_sheet(test_dir, test_set, models: dict, png, count: int = 6) -> dict:
-    """The thesis's figure 6.11: partial test shapes segmented by each model, beside the truth.
-
-    Parameters
-    ----------
-    test_dir : path
-        The partial test shapes (``ID.json`` + ``ID.ply``).
-    test_set : path
-        Their cloud set.
-    models : dict
-        Column title -> model file, e.g. ``{"standard": ..., "augmented": ...}``.
-
-    Returns
-    -------
-    dict
-        The ids shown and each model's accuracy on each.
-    """
-    from ..shape import load_shape
+def evaluate(model: dict, tests_dir, device=None) -> dict:
+    """A model's metrics on a category's test sets, per evaluation of :data:`EVALUATIONS`
+    (in that order, those the folder holds), each over its pooled sets and per set."""
     from .clouds import read_set
-    from .pointnet import load_model, matched_labels, predict
+    from .pointnet import matched_labels, metrics, predict
 
-    data = read_set(test_set, need_labels=True)
-    loaded = {name: load_model(path) for name, path in models.items()}
-    classes = next(iter(loaded.values()))["classes"]
-    truth = matched_labels(data["labels"], data["label_names"], classes, test_set)
-    preds = {name: predict(m, data["points"]) for name, m in loaded.items()}
-    # the shapes where the models differ most, so the figure shows what changed
-    acc = {name: ((p == truth) | (truth < 0)).mean(axis=1) for name, p in preds.items()}
-    spread = np.ptp(np.stack(list(acc.values())), axis=0)
-    shown = sorted(np.argsort(-spread, kind="stable")[:count].tolist())
-    shapes, points, labels, captions = [], [], [], []
-    for i in shown:
-        shape = load_shape(Path(test_dir) / f"{data['shape_ids'][i]}.json")
-        for name, lab in [("truth", truth[i]), *((n, p[i]) for n, p in preds.items())]:
-            shapes.append(shape)
-            points.append(data["points"][i])
-            labels.append(lab)
-            captions.append(name if name == "truth" else f"{name}: {100 * acc[name][i]:.0f}%")
-    cols = 1 + len(preds)
-    cloud_sheet(shapes, points, labels, classes, png, columns=cols, captions=captions,
-                title="Partial test shapes: ground truth and each model's segmentation")
-    return {"shown": [data["shape_ids"][i] for i in shown],
-            "accuracy": {n: [round(float(a[i]), 4) for i in shown] for n, a in acc.items()}}
+    listed = read_tests(tests_dir)["sets"]
+    out = {}
+    for name, sets in EVALUATIONS.items():
+        sets = [s for s in sets if s in listed]
+        if not sets:
+            continue
+        preds, truths, each = [], [], {}
+        for s in sets:
+            path = Path(tests_dir) / f"{s}.npz"
+            data = read_set(path, need_labels=True)
+            pred = predict(model, data["points"], device=device)
+            truth = matched_labels(data["labels"], data["label_names"], model["classes"], path)
+            each[s] = {**metrics(pred, truth, model["classes"]), "shapes": len(pred)}
+            preds.append(pred)
+            truths.append(truth)
+        pooled = metrics(np.concatenate(preds), np.concatenate(truths), model["classes"])
+        out[name] = {**pooled, "shapes": sum(v["shapes"] for v in each.values()), "sets": each}
+    return out
 
 
-def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: int,
-               test_count: int, max_removed: int, points: int, seed: int = 0, log=None,
-               min_score=None) -> dict:
-    """The three cloud sets of a category, and the partial test shapes as files.
+def read_tests(tests_dir) -> dict:
+    """``tests.json`` of a category's test folder.
+
+    Raises
+    ------
+    FameError
+        If it is missing or unreadable.
+    """
+    path = Path(tests_dir) / "tests.json"
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise FameError(f"unreadable test sets' summary ({exc})", path) from None
+
+
+def write_sets(category: str, standard: str, shapes, evolution_dir, out: dict, points: int,
+               seed: int = 0, log=None, min_score=None) -> dict:
+    """The standard and the evolved cloud sets of one standard set and category.
 
     Parameters
     ----------
+    standard : str
+        The standard set's name (recorded in the sets as ``standard``).
+    shapes : list of fame.shape.Shape
+        The standard shapes (:func:`standard_set`).
     out : dict
-        Paths ``standard``, ``evolved``, ``test`` (``.npz``; the ``.h5``
-        copies go beside them) and ``test_shapes`` (a folder).
+        Paths ``standard`` and ``evolved`` (``.npz``; the ``.h5`` copies go
+        beside them).
     min_score : float, optional
         The evolved set's least whole-shape score for ``category`` (see
         :func:`evolved_shapes`); ``None`` takes every ranked offspring.
@@ -353,74 +289,120 @@ def write_sets(category: str, library_dir, evolution_dir, out: dict, test_seed: 
     Returns
     -------
     dict
-        Shapes per set, the ranked offspring left out of the evolved set, and
-        the removed parts of each test shape.
+        Shapes per set, whether the evolved set is at least as large as the
+        standard set, and the ranked offspring left out of the evolved set.
     """
-    from ..shape import save_shape
     from .clouds import cloud_set, write_set
 
-    standard = standard_shapes(library_dir)
     evolved, dropped = evolved_shapes(evolution_dir, category, min_score)
-    tests = test_shapes(category, test_seed, test_count, max_removed)
-    for shape in tests:
-        save_shape(shape, Path(out["test_shapes"]) / f"{shape.id}.json")
-    for name, shapes in (("standard", standard), ("evolved", evolved), ("test", tests)):
-        write_set(cloud_set(shapes, category, points, seed + SAMPLING_OFFSETS[name]), out[name])
-    summary = {"standard": len(standard), "evolved": len(evolved), "test": len(tests),
-               "evolved_min_score": min_score, "evolved_dropped": dropped,
-               "removed": {s.id: s.meta["removed"] for s in tests}}
+    for name, members in (("standard", shapes), ("evolved", evolved)):
+        data = cloud_set(members, category, points, seed + SAMPLING_OFFSETS[name])
+        write_set({**data, "standard": np.array(standard)}, out[name])
+    summary = {"standard_set": standard, "standard": len(shapes), "evolved": len(evolved),
+               "evolved_at_least_standard": len(evolved) >= len(shapes),
+               "evolved_min_score": min_score, "evolved_dropped": dropped}
     if log:
-        log(f"{category}: {len(standard)} standard, {len(evolved)} evolved ({len(dropped)} ranked "
-            f"offspring left out) and {len(tests)} partial test shapes, {points} points each")
+        log(f"{category}, {standard} standard set: {len(shapes)} standard and {len(evolved)} "
+            f"evolved shapes ({len(dropped)} ranked offspring left out), {points} points each")
+        if len(evolved) < len(shapes):
+            log(f"warning: the evolved set ({len(evolved)}) is smaller than the standard set "
+                f"({len(shapes)}); evolve more generations or crossovers")
     return summary
 
 
-def write_ceiling_set(category: str, library_dir, out, copies: int, max_removed: int,
-                      points: int, seed: int = 0, log=None) -> dict:
-    """The ceiling's cloud set: ``copies`` partial copies of each standard shape.
+def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_removed: int,
+                points: int, seed: int = 0, split_dir=None, log=None) -> dict:
+    """A category's test sets: procedural partial shapes and, with a real split, the real
+    validation and test shapes made partial two ways.
 
-    The copies lose 1 to ``max_removed`` units as the test shapes do
-    (:func:`fame.augment.partial.partial_copies`, removal seeds from
-    :data:`CEILING_SEED`), so a network trained on the standard set plus them
-    has seen the test set's own distribution, though none of its shapes.
+    Written under ``out_dir``: ``procedural.npz`` (``test_count`` library
+    shapes of ``test_seed`` with units removed), and with ``split_dir``
+    ``validation_removed``, ``validation_view``, ``test_removed`` and
+    ``test_view`` (``.npz`` + ``.h5``); ``shapes/`` (every partial shape, and
+    the whole real shapes a view was taken of); ``tests.json`` (per set its
+    shapes, kind and source; the parts each partial shape lost; the share of
+    each view's points the camera saw).
 
     Returns
     -------
     dict
-        The number of partial copies and the removed parts of each.
+        ``tests.json``.
+    """
+    from ..shape import save_shape
+    from .clouds import cloud_set, write_set
+    from .partial import partial_shape, view_cloud_set
+    from .real import split_shapes
+
+    out_dir = Path(out_dir)
+    shapes_dir = out_dir / "shapes"
+    procedural = test_shapes(category, test_seed, test_count, max_removed)
+    made = {"procedural": ("removed parts", f"library seed {test_seed}", procedural)}
+    removed = {s.id: s.meta["removed"] for s in procedural}
+    seen = {}
+    for which in (("validation", "test") if split_dir is not None else ()):
+        whole = split_shapes(split_dir, which)
+        base = REAL_SEEDS[which]
+        partial = [partial_shape(s, base + i, max_removed) for i, s in enumerate(whole)]
+        removed.update({s.id: s.meta["removed"] for s in partial})
+        made[f"{which}_removed"] = ("removed parts", f"real {which}", partial)
+        made[f"{which}_view"] = ("single view", f"real {which}", whole)
+    sets = {}
+    for name, (kind, source, shapes) in made.items():
+        for s in shapes:
+            save_shape(s, shapes_dir / f"{s.id}.json")
+        sample_seed = seed + SAMPLING_OFFSETS[name]
+        if kind == "single view":
+            data = view_cloud_set(shapes, category, points, REAL_SEEDS[name.split("_")[0]])
+            seen.update(zip(data["shape_ids"].tolist(), data.pop("seen").tolist()))
+        else:
+            data = cloud_set(shapes, category, points, sample_seed)
+        write_set(data, out_dir / f"{name}.npz")
+        sets[name] = {"shapes": len(shapes), "kind": kind, "source": source}
+    summary = {"category": category, "sets": sets, "removed": removed, "seen": seen,
+               "evaluations": {k: [s for s in v if s in sets] for k, v in EVALUATIONS.items()
+                               if any(s in sets for s in v)}}
+    from ..atomic import write_json
+
+    write_json(out_dir / "tests.json", summary)
+    if log:
+        log(f"{category} test sets: " + ", ".join(f"{k} {v['shapes']} ({v['kind']}, "
+                                                  f"{v['source']})" for k, v in sets.items()))
+    return summary
+
+
+def write_ceiling_set(category: str, standard: str, shapes, out, copies: int, max_removed: int,
+                      points: int, seed: int = 0, views: bool = False, log=None) -> dict:
+    """The ceiling's cloud set: ``copies`` partial copies of each standard shape, made as
+    the test shapes are.
+
+    The copies lose 1 to ``max_removed`` units as the test shapes do
+    (:func:`fame.augment.partial.partial_copies`, removal seeds from
+    :data:`CEILING_SEED`); with ``views`` (where the test shapes include
+    single views) as many copies again are single views of each shape
+    (view seeds from :data:`CEILING_SEED` too, ids ``ID_viewK``). A network
+    trained on the standard set plus them has seen the test shapes' own
+    distribution, though none of their shapes.
+
+    Returns
+    -------
+    dict
+        The number of partial copies, and the removed parts of each.
     """
     from .clouds import cloud_set, write_set
-    from .partial import partial_copies
+    from .partial import partial_copies, view_cloud_set
 
     if copies < 1:
         raise FameError(f"the ceiling needs at least one partial copy per shape, not {copies}")
-    standard = standard_shapes(library_dir)
-    shapes = partial_copies(standard, copies, CEILING_SEED, max_removed)
-    write_set(cloud_set(shapes, category, points, seed + SAMPLING_OFFSETS["ceiling"]), out)
+    partial = partial_copies(shapes, copies, CEILING_SEED, max_removed)
+    data = cloud_set(partial, category, points, seed + SAMPLING_OFFSETS["ceiling"])
+    if views:
+        seen = [view_cloud_set(shapes, category, points, CEILING_SEED + k * 100000,
+                               suffix=f"_view{k}") for k in range(copies)]
+        data = {**data, **{key: np.concatenate([data[key], *(v[key] for v in seen)])
+                           for key in ("points", "labels", "shape_ids")}}
+    write_set({**data, "standard": np.array(standard)}, out)
     if log:
-        log(f"{category}: ceiling set of {len(shapes)} partial copies of {len(standard)} "
-            f"standard shapes, {points} points each")
-    return {"shapes": len(shapes), "copies": copies,
-            "removed": {s.id: s.meta["removed"] for s in shapes}}
-
-
-def sets_gallery(cloud_path, shapes_dir, png, shown: int, what: str) -> int:
-    """A contact sheet of a cloud set's first ``shown`` shapes, points coloured by class.
-
-    The shapes' meshes (drawn as ghosts) are looked up by id under ``shapes_dir``.
-    """
-    from ..shape import load_shape
-    from .clouds import read_set
-
-    data = read_set(cloud_path, need_labels=True)
-    files = {p.stem: p for p in Path(shapes_dir).rglob("*.json") if "." not in p.stem}
-    ids = data["shape_ids"][:shown]
-    missing = [i for i in ids if i not in files]
-    if missing:
-        raise FameError(f"no shape files for {', '.join(missing[:5])}", shapes_dir)
-    shapes = [load_shape(files[i]) for i in ids]
-    first = f", the first {len(ids)}" if len(ids) < len(data["shape_ids"]) else ""
-    cloud_sheet(shapes, data["points"][:shown], data["labels"][:shown], data["label_names"], png,
-                title=f"{data.get('category', '')}: {len(data['shape_ids'])} {what}{first}, "
-                      "points coloured by segmentation class")
-    return len(ids)
+        log(f"{category}, {standard} standard set: ceiling set of {len(data['points'])} partial "
+            f"copies of {len(shapes)} standard shapes, {points} points each")
+    return {"shapes": len(data["points"]), "copies": copies, "views": views,
+            "removed": {s.id: s.meta["removed"] for s in partial}}

@@ -275,18 +275,30 @@ def metrics(predicted, labels, classes) -> dict:
 
     ``accuracy`` is the share of labelled points predicted right (all shapes
     together); ``shape_accuracy`` the mean of the shapes' own accuracies;
-    ``iou`` per class is intersection over union over all points of the set.
+    ``iou`` per class is intersection over union over all points of the set
+    (``None`` for a class neither labelled nor predicted). ``present`` lists
+    the classes the labels hold and ``miou`` is the mean IoU over them: a
+    set's own classes. A point predicted as a class the set lacks (an arm on
+    a chair without arms) counts as wrong; ``absent_predicted`` is the share
+    of labelled points so predicted.
     """
     pred, lab = np.asarray(predicted), np.asarray(labels)
     known = lab >= 0
     right = (pred == lab) & known
     per_shape = right.sum(1) / np.maximum(known.sum(1), 1)
-    iou = {}
+    iou, present = {}, []
     for k, name in enumerate(classes):
         inter = int(((pred == k) & (lab == k)).sum())
         union = int((((pred == k) & known) | (lab == k)).sum())
         iou[name] = round(inter / union, 4) if union else None
+        if (lab == k).any():
+            present.append(name)
+    absent = [k for k, name in enumerate(classes) if name not in present]
     return {"accuracy": round(float(right.sum() / max(known.sum(), 1)), 4),
             "shape_accuracy": round(float(per_shape[known.any(1)].mean()), 4)
             if known.any() else None,
-            "iou": iou, "points": int(known.sum())}
+            "iou": iou, "present": present,
+            "miou": round(float(np.mean([iou[n] for n in present])), 4) if present else None,
+            "absent_predicted": round(float((np.isin(pred, absent) & known).sum()
+                                            / max(known.sum(), 1)), 4),
+            "points": int(known.sum())}
