@@ -179,14 +179,15 @@ def bench_training(repeats: int = 1, results="results", config="config.yaml",
             "job_s": {c: round(statistics.median(v), 1) for c, v in per_job.items()}}
 
 
-def bench_segment(repeats: int = 3, shapes: int = 1000, model="results/augment/chair/augmented.pt",
+def bench_segment(repeats: int = 3, shapes: int = 1000,
+                  model="results/augment/library/chair/augmented.pt",
                   library="results/library/chair") -> dict:
     """Seconds for ``fame segment`` on ``shapes`` shapes of 2048 points (CPU unless a GPU is
     present): reading the set, normalising, predicting and writing the predictions.
 
     The set is the library's chairs sampled again and again with new seeds
     until it has ``shapes`` shapes; the model is the experiment's augmented
-    chair model (``snakemake augment`` makes it).
+    chair model of the library standard set (``snakemake augment`` makes it).
     """
     import numpy as np
 

@@ -11,7 +11,8 @@ def job(smk, log):
     from fame.augment.figures import segmentation_sheet, sets_gallery
 
     tests = Path(smk.input.tests)
-    primary = next(iter(read_tests(tests)["evaluations"].values()))
+    listed = read_tests(tests)
+    primary = listed["evaluations"][listed["primary"]]
     shown = segmentation_sheet(tests / "shapes", [tests / f"{s}.npz" for s in primary],
                                {"standard": smk.input.baseline,
                                 "augmented": smk.input.augmented}, smk.output.segmentations)

@@ -12,9 +12,9 @@ def job(smk, log):
     p, out = smk.params, Path(smk.output[0])
     summary = write_tests(smk.wildcards.acat, out, p.test_seed, p.test_count, p.max_removed,
                           p.points, p.seed, smk.input.get("split"), log)
-    primary = next(iter(summary["evaluations"].values()))
-    sets_gallery([out / f"{s}.npz" for s in primary], out / "shapes", out / "test.png", p.shown,
-                 f"partial {next(iter(summary['evaluations']))} shapes")
+    primary = summary["primary"]
+    sets_gallery([out / f"{s}.npz" for s in summary["evaluations"][primary]], out / "shapes",
+                 out / "test.png", p.shown, f"partial {primary} shapes")
     log(f"evaluations: {', '.join(k for k in EVALUATIONS if k in summary['evaluations'])}")
 
 

@@ -62,6 +62,7 @@ def test_the_smoke_experiment_runs_both_standard_sets_and_resumes(tmp_path, real
     assert tests["evaluations"] == {"test": ["test_removed", "test_view"],
                                     "validation": ["validation_removed", "validation_view"],
                                     "procedural": ["procedural"]}
+    assert tests["primary"] == "test"
     assert {k: v["shapes"] for k, v in tests["sets"].items()} == {
         "procedural": 3, "validation_removed": 3, "validation_view": 3, "test_removed": 4,
         "test_view": 4}

@@ -321,7 +321,8 @@ def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_rem
     ``test_view`` (``.npz`` + ``.h5``); ``shapes/`` (every partial shape, and
     the whole real shapes a view was taken of); ``tests.json`` (per set its
     shapes, kind and source; the parts each partial shape lost; the share of
-    each view's points the camera saw).
+    each view's points the camera saw; the evaluations and the ``primary``
+    one, the first of :data:`EVALUATIONS` present).
 
     Returns
     -------
@@ -358,9 +359,10 @@ def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_rem
             data = cloud_set(shapes, category, points, sample_seed)
         write_set(data, out_dir / f"{name}.npz")
         sets[name] = {"shapes": len(shapes), "kind": kind, "source": source}
+    evaluations = {k: [s for s in v if s in sets] for k, v in EVALUATIONS.items()
+                   if any(s in sets for s in v)}
     summary = {"category": category, "sets": sets, "removed": removed, "seen": seen,
-               "evaluations": {k: [s for s in v if s in sets] for k, v in EVALUATIONS.items()
-                               if any(s in sets for s in v)}}
+               "evaluations": evaluations, "primary": next(iter(evaluations))}
     from ..atomic import write_json
 
     write_json(out_dir / "tests.json", summary)

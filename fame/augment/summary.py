@@ -41,7 +41,7 @@ def summarise(runs, ceiling_runs=()) -> dict:
         fractions = sorted({r["fraction"] for r in rows})
         by_f = [[r for r in rows if r["fraction"] == f] for f in fractions]
         evals = {name: _evaluation([[r["evaluations"][name] for r in fr] for fr in by_f])
-                 for name in rows[0]["evaluations"]}
+                 for name in _ordered(rows[0]["evaluations"])}
         primary = rows[0]["primary"]
         out.setdefault(std, {})[cat] = {
             "fractions": fractions, "seeds": sorted({r["seed"] for r in rows}),
@@ -56,8 +56,16 @@ def summarise(runs, ceiling_runs=()) -> dict:
             out[std][cat]["ceiling"] = {
                 "shapes": rows[0]["evolved_shapes"],
                 "evaluations": {name: _spread([r["evaluations"][name]["accuracy"] for r in rows])
-                                for name in rows[0]["evaluations"]}}
+                                for name in _ordered(rows[0]["evaluations"])}}
     return {"format": FORMAT, "standard_sets": out}
+
+
+def _ordered(names) -> list:
+    """Evaluation names in the order of :data:`fame.augment.experiment.EVALUATIONS`."""
+    from .experiment import EVALUATIONS
+
+    return sorted(names, key=lambda n: (list(EVALUATIONS).index(n) if n in EVALUATIONS
+                                        else len(EVALUATIONS), n))
 
 
 def _grouped(runs) -> dict:
