@@ -420,8 +420,8 @@ properties:
                       chair_0006, stool_0000, stool_0001, bench_0000, bench_0001, sofa_0000,
                       sofa_0001, table_0000, desk_0000, cart_0000]
             constraints: [sitting]
-            generations: 3
-            crossovers: 200
+            generations: 6
+            crossovers: 300
       standard:
         type: array
         minItems: 1
@@ -476,7 +476,7 @@ properties:
           parents:
             type: integer
             minimum: 0
-            default: 8
+            default: 24
             description: >-
               Real standard shapes added to the real standard set's population's parents: the
               first this many of the standard set whose relation graph is connected.

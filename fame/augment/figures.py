@@ -135,7 +135,10 @@ def sets_gallery(sets, shapes_dir, png, shown: int, what: str) -> int:
     ids = [data["shape_ids"][i] for i in pick]
     shapes = [load_shape(f) for f in ghost_files(shapes_dir, ids)]
     first = f", {len(ids)} shown" if len(ids) < len(data["shape_ids"]) else ""
+    # a view's caption names the view; its ghost's own id shows beneath
+    captions = ids if any(i != s.id for i, s in zip(ids, shapes)) else None
+    title = (f"{data['category']}: {len(data['shape_ids'])} {what}{first}, points coloured by "
+             "segmentation class")
     cloud_sheet(shapes, data["points"][pick], data["labels"][pick], data["label_names"], png,
-                captions=ids, title=f"{data['category']}: {len(data['shape_ids'])} {what}{first}, "
-                      "points coloured by segmentation class")
+                captions=captions, title=title)
     return len(ids)
