@@ -238,14 +238,6 @@ def augment_checked(files):
         if c not in config["library"]["kinds"]:
             raise ValueError(f"config [augment/populations/{c}]: the standard set is the "
                              f"library's {c} shapes, but library.kinds does not list {c}")
-    if "real" in AUGMENT_STANDARDS:
-        if AUGMENT_REAL_CATEGORY not in AUGMENT_CATEGORIES:
-            raise ValueError(f"config [augment/real/category]: {AUGMENT_REAL_CATEGORY} has no "
-                             f"population in augment.populations ({', '.join(AUGMENT_CATEGORIES)})"
-                             "; the real standard set evolves one")
-        if AUGMENT_REAL_SOURCE is None:
-            raise ValueError(f"config [augment/standard]: the real standard set needs real "
-                             f"labelled shapes: {_augment_real_error}")
     if AUGMENT["library_seed"] == config["library"]["seed"]:
         raise ValueError(f"config [augment/library_seed]: {AUGMENT['library_seed']} is the "
                          "library seed of the standard set and the models; the populations need "
@@ -254,6 +246,14 @@ def augment_checked(files):
         raise ValueError(f"config [augment/test_seed]: {AUGMENT['test_seed']} is also the seed of "
                          "the standard set or of the populations; test shapes must be apart from "
                          "both")
+    if "real" in AUGMENT_STANDARDS:
+        if AUGMENT_REAL_CATEGORY not in AUGMENT_CATEGORIES:
+            raise ValueError(f"config [augment/real/category]: {AUGMENT_REAL_CATEGORY} has no "
+                             f"population in augment.populations ({', '.join(AUGMENT_CATEGORIES)})"
+                             "; the real standard set evolves one")
+        if AUGMENT_REAL_SOURCE is None:
+            raise ValueError(f"config [augment/standard]: the real standard set needs real "
+                             f"labelled shapes: {_augment_real_error}")
     return files
 
 

@@ -17,6 +17,8 @@ SMOKE = {
     "populations": {
         "chair": {"parents": ["chair_0000", "chair_0001", "stool_0000"],
                   "constraints": ["sitting"], "generations": 1, "crossovers": 10},
+        "table": {"parents": ["table_0000", "table_0001", "desk_0000"],
+                  "constraints": ["placement"], "generations": 1, "crossovers": 10},
     },
     "test_count": 3, "points": 256, "fractions": [0, 1], "seeds": [0], "ceiling_copies": 1,
     "real": {"validation": 0.3, "test": 0.4, "parents": 2},
@@ -71,6 +73,11 @@ def test_the_smoke_experiment_runs_both_standard_sets_and_resumes(tmp_path, real
     assert all(0 < tests["seen"][i] < 1 for i in view["shape_ids"])
     summary = json.loads((res / "summary.json").read_text())["standard_sets"]
     assert set(summary) == {"library", "real"}
+    # tables: the library standard set only, measured on procedural partial tables
+    assert set(summary["library"]) == {"chair", "table"} and set(summary["real"]) == {"chair"}
+    table = summary["library"]["table"]
+    assert table["primary"] == "procedural" and set(table["evaluations"]) == {"procedural"}
+    assert (res / "library" / "table" / "segmentations.png").exists()
     for std, cats in summary.items():
         s = cats["chair"]
         assert s["fractions"] == [0, 1] and s["seeds"] == [0] and s["primary"] == "test"
@@ -131,3 +138,17 @@ def test_a_bad_real_set_stops_before_any_training(tmp_path, real_source, case):
     assert run.returncode != 0
     assert message in run.stdout + run.stderr, (run.stdout + run.stderr)[-3000:]
     assert not list((tmp_path / "results" / "augment").glob("*/chair/runs/*.json"))
+
+
+def test_without_real_data_the_library_set_runs_and_the_real_one_says_what_is_missing(
+        tmp_path, monkeypatch):
+    monkeypatch.setenv("FAME_REALDATA", str(tmp_path / "no_realdata"))
+    write_config(tmp_path, {**SMOKE, "standard": ["library"]})
+    run = snakemake(tmp_path, "augment", "-n")
+    assert run.returncode == 0, (run.stdout + run.stderr)[-3000:]
+    assert "augment_tests" in run.stdout and "augment_real_split" not in run.stdout
+    write_config(tmp_path, SMOKE)
+    run = snakemake(tmp_path, "augment", "-n")
+    assert run.returncode != 0
+    assert "the real standard set needs real labelled shapes" in run.stdout + run.stderr
+    assert "augment.real.source" in run.stdout + run.stderr
