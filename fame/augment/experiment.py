@@ -47,9 +47,9 @@ FRACTIONS = (0.0, 0.5, 1.0)
 #: Seed of the one shuffle of the evolved set from which the nested subsets are taken.
 SUBSET_SEED = 0
 #: Offset of each cloud set's sampling seed, so that no two sets share a point pattern.
+#: (A single view's points are drawn with its camera seed, :data:`REAL_SEEDS`.)
 SAMPLING_OFFSETS = {"standard": 0, "evolved": 100000, "procedural": 200000, "ceiling": 300000,
-                    "validation_removed": 400000, "validation_view": 500000,
-                    "test_removed": 600000, "test_view": 700000, "ceiling_view": 800000}
+                    "validation_removed": 400000, "test_removed": 600000}
 #: Removal seeds of the ceiling set's partial copies (far from ``test_seed * 100000 + i``).
 CEILING_SEED = 10 ** 9
 #: Removal (and view) seeds of the real validation and test shapes: base + shape index.
@@ -337,7 +337,8 @@ def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_rem
     out_dir = Path(out_dir)
     shapes_dir = out_dir / "shapes"
     procedural = test_shapes(category, test_seed, test_count, max_removed)
-    made = {"procedural": ("removed parts", f"library seed {test_seed}", procedural)}
+    # name -> (kind, source, shapes, the views' camera seed)
+    made = {"procedural": ("removed parts", f"library seed {test_seed}", procedural, None)}
     removed = {s.id: s.meta["removed"] for s in procedural}
     seen = {}
     for which in (("validation", "test") if split_dir is not None else ()):
@@ -345,18 +346,17 @@ def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_rem
         base = REAL_SEEDS[which]
         partial = [partial_shape(s, base + i, max_removed) for i, s in enumerate(whole)]
         removed.update({s.id: s.meta["removed"] for s in partial})
-        made[f"{which}_removed"] = ("removed parts", f"real {which}", partial)
-        made[f"{which}_view"] = ("single view", f"real {which}", whole)
+        made[f"{which}_removed"] = ("removed parts", f"real {which}", partial, None)
+        made[f"{which}_view"] = ("single view", f"real {which}", whole, base)
     sets = {}
-    for name, (kind, source, shapes) in made.items():
+    for name, (kind, source, shapes, camera_seed) in made.items():
         for s in shapes:
             save_shape(s, shapes_dir / f"{s.id}.json")
-        sample_seed = seed + SAMPLING_OFFSETS[name]
-        if kind == "single view":
-            data = view_cloud_set(shapes, category, points, REAL_SEEDS[name.split("_")[0]])
+        if camera_seed is not None:
+            data = view_cloud_set(shapes, category, points, camera_seed)
             seen.update(zip(data["shape_ids"].tolist(), data.pop("seen").tolist()))
         else:
-            data = cloud_set(shapes, category, points, sample_seed)
+            data = cloud_set(shapes, category, points, seed + SAMPLING_OFFSETS[name])
         write_set(data, out_dir / f"{name}.npz")
         sets[name] = {"shapes": len(shapes), "kind": kind, "source": source}
     evaluations = {k: [s for s in v if s in sets] for k, v in EVALUATIONS.items()
@@ -398,9 +398,9 @@ def write_ceiling_set(category: str, standard: str, shapes, out, copies: int, ma
     partial = partial_copies(shapes, copies, CEILING_SEED, max_removed)
     data = cloud_set(partial, category, points, seed + SAMPLING_OFFSETS["ceiling"])
     if views:
-        seen = [view_cloud_set(shapes, category, points, CEILING_SEED + k * 100000,
-                               suffix=f"_view{k}") for k in range(copies)]
-        data = {**data, **{key: np.concatenate([data[key], *(v[key] for v in seen)])
+        view_sets = [view_cloud_set(shapes, category, points, CEILING_SEED + k * 100000,
+                                    suffix=f"_view{k}") for k in range(copies)]
+        data = {**data, **{key: np.concatenate([data[key], *(v[key] for v in view_sets)])
                            for key in ("points", "labels", "shape_ids")}}
     write_set({**data, "standard": np.array(standard)}, out)
     if log:

@@ -47,7 +47,8 @@ def cloud_sheet(shapes, points, labels, classes, png, title: str, captions=None,
 
 
 def pooled(sets) -> dict:
-    """The cloud sets at ``sets`` (paths) read and joined into one: points, labels, ids."""
+    """The cloud sets at ``sets`` (paths) read and joined into one: points, labels, ids, and
+    each set's number of shapes (``sizes``)."""
     from .clouds import read_set
 
     data = [read_set(p, need_labels=True) for p in sets]
@@ -58,7 +59,8 @@ def pooled(sets) -> dict:
     return {"points": np.concatenate([d["points"] for d in data]),
             "labels": np.concatenate([d["labels"] for d in data]),
             "shape_ids": [i for d in data for i in d["shape_ids"]], "label_names": names,
-            "category": data[0].get("category", "")}
+            "category": data[0].get("category", ""),
+            "sizes": [len(d["shape_ids"]) for d in data]}
 
 
 def ghost_files(shapes_dir, ids) -> list:
@@ -125,10 +127,9 @@ def sets_gallery(sets, shapes_dir, png, shown: int, what: str) -> int:
     """A contact sheet of cloud sets' shapes, points coloured by class over the shapes found
     by id under ``shapes_dir``: the first ``shown`` shapes, shared evenly between the sets."""
     from ..shape import load_shape
-    from .clouds import read_set
 
-    sizes = [len(read_set(p)["shape_ids"]) for p in sets]
     data = pooled(sets)
+    sizes = data["sizes"]
     per = max(shown // len(sets), 1)
     starts = np.cumsum([0, *sizes[:-1]])
     pick = [int(a) + k for a, n in zip(starts, sizes) for k in range(min(per, n))]

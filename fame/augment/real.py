@@ -130,6 +130,7 @@ def import_split(source, out_dir, category: str, seed: int, validation: float, t
         For a model that does not import (a truth file naming missing parts,
         an unreadable mesh): nothing is split then.
     """
+    from ..atomic import write_json
     from ..importer import import_shape
     from ..preprocess import contacts
     from ..shape import load_shape
@@ -156,8 +157,6 @@ def import_split(source, out_dir, category: str, seed: int, validation: float, t
     summary = {"format": SPLIT_FORMAT, "source": str(source), "category": category,
                "seed": seed, "shares": {"validation": validation, "test": test},
                **split, "parents": chosen, "not_parents": passed}
-    from ..atomic import write_json
-
     write_json(out_dir / "split.json", summary)
     if log:
         log(f"{len(files)} real shapes: {', '.join(f'{len(split[k])} {k}' for k in SPLIT_SETS)}; "
