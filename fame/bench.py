@@ -40,7 +40,7 @@ def largest_ikea_bookcase():
 
     from .importer import import_shape
     from .datasets import ikea_models
-    from .shape import load_shape
+    from .geometry.shape import load_shape
 
     models = [m for m in ikea_models()
               if json.loads((m / "manifest.json").read_text()).get("category") == "bookcase"]
@@ -65,7 +65,7 @@ def bench_preprocess(repeats: int = 5) -> dict:
         ``chair_10part_s`` for a 10-part library chair and ``ikea_bookcase_s``
         for the largest IKEA bookcase (``None`` without real data), medians.
     """
-    from .preprocess import PreprocessParams, preprocess_shape
+    from .geometry.preprocess import PreprocessParams, preprocess_shape
 
     params = PreprocessParams()
     chair = chair_with_parts(10)
@@ -195,8 +195,8 @@ def bench_segment(repeats: int = 3, shapes: int = 1000,
     from .augment.pointnet import device_of
     from .augment.segment import segment_file
     from .errors import FameError
-    from .render import shape_files
-    from .shape import load_shape
+    from .views.render import shape_files
+    from .geometry.shape import load_shape
 
     if not Path(model).is_file():
         raise FameError("no model to benchmark (run snakemake augment first)", model)
@@ -281,7 +281,7 @@ def bench_matching(repeats: int = 5, models_dir="results/models", recipes="data/
     """
     from .functionality import experiment
     from .functionality.scoring import load_models
-    from .preprocess import PreprocessParams
+    from .geometry.preprocess import PreprocessParams
 
     models = load_models(models_dir)
     hybrids = experiment.make_hybrids(experiment.load_recipes(recipes), parents)
@@ -297,8 +297,8 @@ def bench_offspring(count: int = 30, models_dir="results/models", parents="data/
     """
     from .functionality import experiment
     from .functionality.scoring import load_models
-    from .preprocess import PreprocessParams
-    from .shape import load_shape
+    from .geometry.preprocess import PreprocessParams
+    from .geometry.shape import load_shape
 
     shapes = {p.stem: load_shape(p) for p in sorted(Path(parents).glob("*.json"))}
     return experiment.offspring_benchmark(shapes, load_models(models_dir), PreprocessParams(),
@@ -312,7 +312,7 @@ def dense_shape(faces: int = 20_000):
     import trimesh.remesh
 
     from .library import generate
-    from .shape import Shape
+    from .geometry.shape import Shape
 
     base = generate("stroller", 0, 0)
     v, f, fpart = base.vertices, base.faces, base.face_part
@@ -330,7 +330,7 @@ def turned(shape, angle: float):
     """A copy of ``shape`` turned by ``angle`` radians about the vertical axis."""
     from dataclasses import replace
 
-    from .lfd import rotation_about_z
+    from .views.lfd import rotation_about_z
 
     return replace(shape, id=f"{shape.id}_turned", vertices=shape.vertices @ rotation_about_z(angle).T)
 
@@ -346,11 +346,11 @@ def real_rotation(descs_of) -> dict:
 
     import numpy as np
 
-    from . import lfd
+    from .views import lfd
     from .datasets import ikea_models
     from .errors import FameError
     from .importer import import_shape
-    from .shape import load_shape
+    from .geometry.shape import load_shape
 
     shapes = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -396,8 +396,8 @@ def bench_lfd(repeats: int = 3, per_category: int = 20, seed: int = 0,
 
     import numpy as np
 
-    from . import lfd
-    from .gallery import ranked_artefact, render_gallery
+    from .views import lfd
+    from .views.gallery import ranked_artefact, render_gallery
     from .library import generate
     from .vocab import CATEGORIES
 

@@ -22,22 +22,22 @@ def cmd_library(args):
 
 
 def cmd_render(args):
-    from .render import render_shape
-    from .shape import load_shape
+    from .views.render import render_shape
+    from .geometry.shape import load_shape
 
     render_shape(load_shape(args.shape), args.output, size=args.size)
 
 
 def cmd_sheet(args):
-    from .render import sheet_from_paths, shape_files
-    from .shape import load_shape
+    from .views.render import sheet_from_paths, shape_files
+    from .geometry.shape import load_shape
 
     if args.scores is None:
         files = sheet_from_paths(args.paths, args.output, per_folder=args.per_folder,
                                  columns=args.columns, tile=args.tile, title=args.title)
         print(f"drew {len(files)} shapes into {args.output}", file=sys.stderr)
         return
-    from .gallery import ranked_artefact, read_scores, render_gallery
+    from .views.gallery import ranked_artefact, read_scores, render_gallery
 
     shapes = [load_shape(f) for p in args.paths for f in shape_files(p, limit=args.per_folder)]
     ranked = ranked_artefact(shapes, read_scores(args.scores, [s.id for s in shapes]),
@@ -50,14 +50,14 @@ def cmd_sheet(args):
 
 def _shape_paths(paths) -> list:
     """Part-graph files of folders and/or files."""
-    from .render import shape_files
+    from .views.render import shape_files
 
     return [f for p in paths for f in shape_files(p)]
 
 
 def cmd_lfd(args):
-    from . import lfd
-    from .shape import load_shape
+    from .views import lfd
+    from .geometry.shape import load_shape
 
     shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
     distance = lfd.pairwise([lfd.descriptor(s) for s in shapes])
@@ -67,10 +67,10 @@ def cmd_lfd(args):
 
 
 def cmd_diverse(args):
-    from . import lfd
+    from .views import lfd
     from .atomic import write_json
-    from .diversity import diverse_artefact
-    from .shape import load_shape
+    from .views.diversity import diverse_artefact
+    from .geometry.shape import load_shape
 
     shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
     data = diverse_artefact([s.id for s in shapes],
@@ -112,9 +112,9 @@ def cmd_import(args):
 
 def cmd_preprocess(args):
     from .atomic import write_json
-    from .preprocess import PreprocessParams, preprocess_shape
-    from .sampling import save_points
-    from .shape import load_shape
+    from .geometry.preprocess import PreprocessParams, preprocess_shape
+    from .geometry.sampling import save_points
+    from .geometry.shape import load_shape
 
     shape = load_shape(args.shape)
     params = PreprocessParams(points=args.points, seed=args.seed)
@@ -129,7 +129,7 @@ def cmd_preprocess(args):
 
 
 def cmd_inspect(args):
-    from .shape import load_shape
+    from .geometry.shape import load_shape
 
     shape = load_shape(args.shape)
     lo, hi = shape.vertices.min(0), shape.vertices.max(0)
@@ -142,7 +142,7 @@ def cmd_inspect(args):
 def _shape_properties(path):
     """A shape and the properties of its default analysis points."""
     from .functionality.properties import ShapeProperties
-    from .shape import load_shape
+    from .geometry.shape import load_shape
 
     shape = load_shape(path)
     return shape, ShapeProperties.of_shape(shape)
@@ -185,10 +185,10 @@ def cmd_label(args):
 
 def cmd_match(args):
     from .atomic import write_json
-    from .contacts import relation_graph
+    from .geometry.contacts import relation_graph
     from .functionality.matching import match_shape, scores_artefact
     from .functionality.scoring import load_models
-    from .preprocess import PreprocessParams, contacts, read_contacts
+    from .geometry.preprocess import PreprocessParams, contacts, read_contacts
     from .schemas import validate
 
     models = load_models(args.models)
@@ -214,8 +214,8 @@ def cmd_hybrids(args):
     from .atomic import atomic_path
     from .functionality.experiment import multifunctional_recipes
     from .functionality.scoring import load_models
-    from .preprocess import PreprocessParams
-    from .shape import load_shape
+    from .geometry.preprocess import PreprocessParams
+    from .geometry.shape import load_shape
 
     paths = sorted(Path(args.parents).glob("*.json"))
     if len(paths) < 2:

@@ -20,9 +20,9 @@ def eval_contacts(data=None) -> dict:
     connected and how many manifest connections are edges of the graph.
     """
     from .importer import import_shape
-    from .preprocess import PreprocessParams, contacts
+    from .geometry.preprocess import PreprocessParams, contacts
     from .datasets import ikea_models, manifest_connections
-    from .shape import load_shape
+    from .geometry.shape import load_shape
 
     models = ikea_models(data)
     if not models:

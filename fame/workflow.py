@@ -45,7 +45,7 @@ def run(smk, job) -> None:
 
 
 def preprocess_params(smk):
-    """The :class:`fame.preprocess.PreprocessParams` of the run's config."""
-    from .preprocess import PreprocessParams
+    """The :class:`fame.geometry.preprocess.PreprocessParams` of the run's config."""
+    from .geometry.preprocess import PreprocessParams
 
     return PreprocessParams.from_config(smk.config.get("preprocess"), smk.config.get("seed", 0))

@@ -257,7 +257,7 @@ properties:
         additionalProperties: false
         default: {}
         description: >-
-          How far crossover may deform a part and sink it into another (fame.evolution.placement,
+          How far crossover may deform a part and sink it into another (fame.geometry.placement,
           fame.evolution.overlap); checked before any work.
         properties:
           scale_range:

@@ -4,8 +4,8 @@ from fame.workflow import preprocess_params, run
 
 def job(smk, log):
     from fame.atomic import write_json
-    from fame.preprocess import contacts
-    from fame.shape import load_shape
+    from fame.geometry.preprocess import contacts
+    from fame.geometry.shape import load_shape
 
     data = contacts(load_shape(smk.input.shape), preprocess_params(smk))
     write_json(smk.output[0], data)

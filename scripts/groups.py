@@ -5,9 +5,9 @@ from fame.workflow import preprocess_params, run
 def job(smk, log):
     from fame.atomic import write_json
     from fame.functionality.scoring import apply_labels
-    from fame.preprocess import groups, read_contacts
+    from fame.geometry.preprocess import groups, read_contacts
     from fame.schemas import read_json
-    from fame.shape import load_shape
+    from fame.geometry.shape import load_shape
 
     shape = apply_labels(load_shape(smk.input.shape), read_json(smk.input.labels, "labels"))
     data = groups(shape, read_contacts(smk.input.contacts), preprocess_params(smk))

@@ -8,9 +8,9 @@ def job(smk, log):
     from fame.atomic import write_json
     from fame.functionality.properties import ShapeProperties
     from fame.functionality.scoring import load_models, shape_labels
-    from fame.sampling import load_points
+    from fame.geometry.sampling import load_points
     from fame.schemas import validate
-    from fame.shape import load_shape
+    from fame.geometry.shape import load_shape
 
     shape = load_shape(smk.input.shape)
     props = ShapeProperties.from_cloud(load_points(smk.input.points))

@@ -3,7 +3,7 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.lfd import descriptors_of_folder
+    from fame.views.lfd import descriptors_of_folder
 
     descriptors_of_folder(smk.input[0], smk.output[0], log)
 

@@ -3,7 +3,7 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.diversity import library_selection
+    from fame.views.diversity import library_selection
 
     result = library_selection(smk.input.shapes, smk.input.lfd, smk.params.fraction,
                                smk.params.seed, smk.output, smk.params.shown)

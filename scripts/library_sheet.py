@@ -3,7 +3,7 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.render import sheet_from_paths
+    from fame.views.render import sheet_from_paths
 
     files = sheet_from_paths([smk.input[0]], smk.output[0], per_folder=smk.params.shown,
                              columns=6, title=f"library: {smk.wildcards.kind}")

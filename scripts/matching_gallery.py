@@ -3,7 +3,7 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.gallery import experiment_gallery
+    from fame.views.gallery import experiment_gallery
 
     ranked = experiment_gallery(smk.input.hybrids, smk.input.scores, smk.params.run,
                                 smk.params.rank_by, smk.params.fraction, smk.params.seed,

@@ -3,7 +3,7 @@ from fame.workflow import run
 
 
 def job(smk, log):
-    from fame.shape import load_shape, save_shape
+    from fame.geometry.shape import load_shape, save_shape
 
     shape = load_shape(smk.input.shape)
     save_shape(shape, smk.output.shape)

@@ -3,7 +3,7 @@ from fame.workflow import preprocess_params, run
 
 
 def job(smk, log):
-    from fame.preprocess import preprocess_folder
+    from fame.geometry.preprocess import preprocess_folder
 
     preprocess_folder(smk.input[0], smk.output[0], preprocess_params(smk), log)
 

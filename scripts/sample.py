@@ -3,9 +3,9 @@ from fame.workflow import preprocess_params, run
 
 
 def job(smk, log):
-    from fame.preprocess import sample
-    from fame.sampling import save_points
-    from fame.shape import load_shape
+    from fame.geometry.preprocess import sample
+    from fame.geometry.sampling import save_points
+    from fame.geometry.shape import load_shape
 
     cloud = sample(load_shape(smk.input.shape), preprocess_params(smk))
     save_points(cloud, smk.output[0])

@@ -32,7 +32,7 @@ def trained():
     from fame.functionality.scenes import simulate
     from fame.functionality.train import make_example, train_category
     from fame.library import generate
-    from fame.sampling import sample_points
+    from fame.geometry.sampling import sample_points
 
     items = []
     for kind in TRAINED_KINDS:

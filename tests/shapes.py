@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from fame.library.primitives import box, cylinder
-from fame.shape import Part, Shape
+from fame.geometry.shape import Part, Shape
 
 
 def simple_chair(shape_id="simple_chair", back_label="leaning"):

@@ -5,7 +5,7 @@ import pytest
 
 from fame.evolution import audit as A
 from fame.library.primitives import box
-from fame.shape import Part, Shape
+from fame.geometry.shape import Part, Shape
 
 
 def shape_of(sid, boxes, sources=None, labels=None):

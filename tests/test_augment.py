@@ -20,7 +20,7 @@ from fame.functionality.search_space import shape_units
 from fame.augment.pointnet import Settings, metrics, normalise, predict, train
 from fame.errors import FameError
 from fame.library import generate
-from fame.shape import Part, save_shape
+from fame.geometry.shape import Part, save_shape
 
 TINY = Settings(encoder=[16, 32], head=[32], steps=30, batch=4, points=128, lr=0.01)
 
@@ -254,7 +254,7 @@ def test_the_real_split_is_fixed_by_its_seed_and_never_empty():
 
 
 def test_a_single_view_sees_the_near_side_and_not_what_lies_behind_it(chairs):
-    from fame.shape import Shape
+    from fame.geometry.shape import Shape
     import trimesh
 
     box = trimesh.creation.box((1.0, 1.0, 1.0))

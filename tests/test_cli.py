@@ -6,7 +6,7 @@ import pytest
 from shapes import simple_chair
 
 from cli import run
-from fame.shape import load_shape, save_shape
+from fame.geometry.shape import load_shape, save_shape
 
 
 

@@ -14,7 +14,7 @@ from fame.evolution.selections import (check_selections, read_constraints, read_
 from fame.evolution.pool import Group, labels_of, signature
 from fame.evolution.settings import constraints_schedule
 from fame.library import generate
-from fame.preprocess import PreprocessParams, contacts, groups
+from fame.geometry.preprocess import PreprocessParams, contacts, groups
 
 PARAMS = PreprocessParams(contact_samples=5000)
 PARENTS = ["chair_0000", "desk_0007", "cart_0000", "shelf_0004"]
@@ -339,7 +339,7 @@ def test_reason_kinds():
 
 def test_an_offspring_lying_on_the_floor_is_too_low(population):
     from fame.evolution.offspring import LOW_SHARE, too_low
-    from fame.shape import Shape
+    from fame.geometry.shape import Shape
 
     desk = population["desk_0007"].shape
     top = max(desk.parts, key=lambda p: desk.part_mesh(p.id).bounds[1][2])
@@ -363,7 +363,7 @@ def test_the_ranking_gives_the_best_of_each_category_first():
 
 
 def test_the_checks_of_the_config_are_refused_out_of_range_with_the_key():
-    from fame.evolution.placement import BOUNDS
+    from fame.geometry.placement import BOUNDS
     from fame.evolution.settings import evolution_checks
 
     default = evolution_checks(None)
@@ -383,7 +383,7 @@ def test_the_checks_of_the_config_are_refused_out_of_range_with_the_key():
 
 
 def test_a_plan_records_its_bounds_and_its_replay_keeps_them(population):
-    from fame.evolution.placement import Bounds, in_bounds
+    from fame.geometry.placement import Bounds, in_bounds
 
     tight = Bounds((0.8, 1.25), 1.5)
     data, shapes = X.plan(population, 1, [], 8, 0, 14, params=PARAMS, bounds=tight,

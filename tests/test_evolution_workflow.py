@@ -201,7 +201,7 @@ def test_constraints_no_shape_can_meet_make_an_empty_generation(workdir):
 
 def test_a_disconnected_parent_is_refused(workdir):
     from fame.library import generate
-    from fame.shape import save_shape
+    from fame.geometry.shape import save_shape
 
     shape = generate("chair", 2, 0)
     lift = shape.face_part == 0  # lift the seat off the legs

@@ -87,15 +87,15 @@ def test_a_truncated_descriptor_is_named_with_the_way_to_remake_it(evolved):
 # ------------------------------------------------------------------ the writers
 def writers():
     from fame.atomic import write_json
-    from fame.lfd import save_descriptor
+    from fame.views.lfd import save_descriptor
     from fame.library import generate
-    from fame.sampling import save_points
-    from fame.shape import save_shape
+    from fame.geometry.sampling import save_points
+    from fame.geometry.shape import save_shape
 
     shape = generate("chair", 2, 0)
 
     def points(path):
-        from fame.preprocess import PreprocessParams, sample
+        from fame.geometry.preprocess import PreprocessParams, sample
 
         save_points(sample(shape, PreprocessParams(points=256)), path)
 

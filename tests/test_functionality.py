@@ -17,9 +17,9 @@ from fame.functionality.properties import NAMES, ShapeProperties, local_shape
 from fame.functionality.scoring import label_parts, score_shape
 from fame.functionality.train import make_example, train_category
 from fame.library import generate
-from fame.sampling import PointCloud, sample_points
+from fame.geometry.sampling import PointCloud, sample_points
 from fame.schemas import validate
-from fame.shape import save_shape
+from fame.geometry.shape import save_shape
 
 from conftest import TRAINED_KINDS as KINDS
 from conftest import TRAINED_PER_KIND as PER_KIND
@@ -534,7 +534,7 @@ def test_each_proto_patch_learns_its_own_label_threshold():
 
     from fame.functionality.scoring import labels_from_weights
     from fame.functionality.train import _label_accuracy, _label_thresholds
-    from fame.shape import Part
+    from fame.geometry.shape import Part
 
     parts = [Part(0, "bottom", "storage"), Part(1, "wall", "storage", symmetry="walls"),
              Part(2, "wall", "storage", symmetry="walls"), Part(3, "handle", "grasping"),

@@ -8,12 +8,12 @@ from PIL import Image
 from shapes import simple_chair, simple_table
 
 from cli import run
-from fame.diversity import diverse_artefact, farthest_point_order, keep_count
+from fame.views.diversity import diverse_artefact, farthest_point_order, keep_count
 from fame.errors import FameError
-from fame.gallery import caption, labels_carried, rank, ranked_artefact, render_gallery
-from fame.render import sheet_size
+from fame.views.gallery import caption, labels_carried, rank, ranked_artefact, render_gallery
+from fame.views.render import sheet_size
 from fame.schemas import validate
-from fame.shape import save_shape
+from fame.geometry.shape import save_shape
 
 
 def line_distances(xs):
@@ -94,7 +94,7 @@ def test_ranked_artefact_and_gallery(two_shapes, tmp_path):
 
 
 def test_two_line_captions_take_more_of_the_tile(two_shapes):
-    from fame.render import _sheet_layout
+    from fame.views.render import _sheet_layout
 
     one = _sheet_layout(two_shapes, 2, 200, None, ["a", "b"])
     two = _sheet_layout(two_shapes, 2, 200, None, ["a\nb", "c"])

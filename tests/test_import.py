@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 import trimesh
 
-from fame.cleaning import clean_mesh
+from fame.geometry.cleaning import clean_mesh
 from fame.errors import FameError
 from fame.importer import (UP_ROTATIONS, import_shape, import_tree, load_category_map,
                            load_part_words, part_name, shape_id_for)
-from fame.shape import load_shape
+from fame.geometry.shape import load_shape
 from fame.vocab import CATEGORIES, PART_NAMES
 
 

@@ -9,7 +9,7 @@ import pytest
 from fame import lfd
 from fame.errors import FameError
 from fame.library import generate
-from fame.shape import Shape
+from fame.geometry.shape import Shape
 
 
 @pytest.fixture(scope="module")

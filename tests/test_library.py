@@ -16,7 +16,7 @@ import pytest
 from library_checks import deep_overlaps
 
 from fame.library import KINDS, generate
-from fame.shape import load_shape, save_shape
+from fame.geometry.shape import load_shape, save_shape
 from fame.vocab import CATEGORY_PART_NAMES, UNCATEGORISED
 
 SEEDS = range(12)

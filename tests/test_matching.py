@@ -12,8 +12,8 @@ import pytest
 from shapes import simple_chair, simple_table
 
 from cli import run
-from fame.evolution.compose import exchange, join
-from fame.contacts import relation_graph
+from fame.geometry.compose import exchange, join
+from fame.geometry.contacts import relation_graph
 from fame.errors import FameError
 from fame.functionality import experiment
 from fame.functionality import matching as M
@@ -22,10 +22,10 @@ from fame.functionality.exact import BoundInputs, box_distance, face_distance, s
 from fame.functionality.model import prepare, save_model
 from fame.functionality.properties import ShapeProperties
 from fame.library.primitives import box
-from fame.preprocess import PreprocessParams, contacts
+from fame.geometry.preprocess import PreprocessParams, contacts
 from fame.schemas import validate
-from fame.shape import Part, Shape, save_shape
-from fame.validity import Validity, inside_hull
+from fame.geometry.shape import Part, Shape, save_shape
+from fame.geometry.validity import Validity, inside_hull
 
 PARAMS = PreprocessParams(contact_samples=5000)
 
@@ -435,7 +435,7 @@ def _ikea_models():
 @pytest.mark.skipif(not _ikea_models(), reason="IKEA real data absent")
 def test_exact_equals_combinatorial_on_real_shapes(models, tmp_path):
     from fame.importer import import_shape
-    from fame.shape import load_shape
+    from fame.geometry.shape import load_shape
 
     checked = 0
     for model in _ikea_models()[::12]:  # five models spread over the set

@@ -5,9 +5,9 @@ import pytest
 from shapes import simple_chair, simple_table
 
 from fame.evolution import placement as pl
-from fame.evolution.compose import exchange, insert
-from fame.contacts import relation_graph
-from fame.preprocess import PreprocessParams, contacts
+from fame.geometry.compose import exchange, insert
+from fame.geometry.contacts import relation_graph
+from fame.geometry.preprocess import PreprocessParams, contacts
 
 PARAMS = PreprocessParams(contact_samples=5000)
 

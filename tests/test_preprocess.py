@@ -3,10 +3,10 @@
 import numpy as np
 from shapes import simple_chair, simple_table
 
-from fame.contacts import contact_points, find_contacts, relation_graph
-from fame.groups import part_groups
-from fame.preprocess import PreprocessParams, preprocess_shape
-from fame.sampling import allocate, load_points, sample_points, save_points
+from fame.geometry.contacts import contact_points, find_contacts, relation_graph
+from fame.geometry.groups import part_groups
+from fame.geometry.preprocess import PreprocessParams, preprocess_shape
+from fame.geometry.sampling import allocate, load_points, sample_points, save_points
 from fame.schemas import validate
 
 
@@ -101,7 +101,7 @@ def test_preprocess_shape_is_deterministic():
 
 def test_small_knob_on_large_face_is_found():
     from fame.library.primitives import box, cylinder
-    from fame.shape import Part, Shape
+    from fame.geometry.shape import Part, Shape
 
     parts = [Part(0, "door", None), Part(1, "handle", "grasping")]
     meshes = [box([-1.0, 0.0, 0.0], [1.0, 0.02, 2.0]),  # a 2 m x 2 m panel

@@ -123,7 +123,7 @@ def test_accepted_categories_name_only_categories():
 
 def test_a_shape_without_category_gets_the_predicted_one(trained, tmp_path):
     from fame.library import generate
-    from fame.shape import load_shape, save_shape
+    from fame.geometry.shape import load_shape, save_shape
 
     shape = generate("table", 1, 0)  # a held-out table
     shape.categories = []
@@ -141,7 +141,7 @@ def test_a_shape_without_category_gets_the_predicted_one(trained, tmp_path):
 
 def test_a_shape_with_a_category_keeps_it(trained, tmp_path):
     from fame.library import generate
-    from fame.shape import save_shape
+    from fame.geometry.shape import save_shape
 
     shape = generate("chair", 1, 0)
     path = tmp_path / f"{shape.id}.json"
@@ -167,7 +167,7 @@ def test_fame_import_with_models_predicts_the_category(trained, tmp_path, capsys
     from fame.cli import main
     from fame.functionality.model import save_model
     from fame.library import generate
-    from fame.shape import load_shape
+    from fame.geometry.shape import load_shape
 
     models = tmp_path / "models"
     for category, model in trained["models"].items():

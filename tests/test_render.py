@@ -11,7 +11,7 @@ from shapes import simple_chair, simple_table
 
 from fame import render
 from fame.errors import FameError
-from fame.shape import save_shape
+from fame.geometry.shape import save_shape
 from fame.vocab import LABELS
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"

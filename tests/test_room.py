@@ -11,14 +11,14 @@ import pytest
 import yaml
 from shapes import simple_chair
 
-from fame.contacts import relation_graph
+from fame.geometry.contacts import relation_graph
 from fame.functionality import matching as M
 from fame.functionality import room as R
 from fame.functionality.properties import ShapeProperties
 from fame.library import generate
 from fame.library.primitives import box
-from fame.preprocess import PreprocessParams, contacts
-from fame.shape import Part, Shape
+from fame.geometry.preprocess import PreprocessParams, contacts
+from fame.geometry.shape import Part, Shape
 
 PARAMS = PreprocessParams(contact_samples=5000)
 

@@ -7,7 +7,7 @@ import pytest
 from shapes import simple_chair
 
 from fame.errors import FameError
-from fame.shape import load_shape, save_shape
+from fame.geometry.shape import load_shape, save_shape
 
 
 def test_round_trip_is_exact(tmp_path):

@@ -72,7 +72,7 @@ def test_generation_lists_every_valid_offspring_ranked_first_with_thumbnails(evo
 def test_shape_view_scores_partial_shapes_and_glb(evolved):
     import trimesh
 
-    from fame.shape import load_shape
+    from fame.geometry.shape import load_shape
 
     client = app_of(evolved)
     sid = read(evolved / "results/gen1/ranked.json")["shapes"][0]["id"]
@@ -189,9 +189,9 @@ def test_a_blocked_space_names_the_parts_that_block_it(evolved):
     from fame.functionality.matching import match_shape, scores_artefact
     from fame.functionality.properties import ShapeProperties
     from fame.functionality.scoring import load_models
-    from fame.preprocess import PreprocessParams, contacts, sample
-    from fame.contacts import relation_graph
-    from fame.shape import load_shape
+    from fame.geometry.preprocess import PreprocessParams, contacts, sample
+    from fame.geometry.contacts import relation_graph
+    from fame.geometry.shape import load_shape
 
     models = load_models(evolved / "results/models")
     gen = evolved / "results/gen1"

@@ -17,7 +17,7 @@ from fame.importer.upright import (CANDIDATES, FEATURES, WEIGHTS_FILE, area_belo
 from fame.importer.upright_fit import (FIT_SEED, fit_weights, shape_meshes, turn_permutation,
                                        turned_cases)
 from fame.library import generate
-from fame.shape import load_shape
+from fame.geometry.shape import load_shape
 
 
 def library_meshes(kind: str, index: int = 0, seed: int = 1) -> list:

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from shapes import simple_chair, simple_table
 
-from fame.shape import load_shape, save_shape
+from fame.geometry.shape import load_shape, save_shape
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -70,7 +70,7 @@ def class_names(category: str) -> tuple:
 
 
 def part_class(category: str, part) -> str | None:
-    """The class of one part (a :class:`fame.shape.Part`), or ``None``."""
+    """The class of one part (a :class:`fame.geometry.shape.Part`), or ``None``."""
     cls = LABEL_CLASSES[category].get(part.label)
     return cls if cls is not None else NAME_CLASSES[category].get(part.name)
 

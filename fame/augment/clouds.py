@@ -43,7 +43,7 @@ def shape_cloud(shape, category: str, count: int = POINTS, seed: int = 0):
     ``count`` (at most 16), the rest go by area, so a set has exactly ``count``
     points per shape.
     """
-    from ..sampling import sample_points
+    from ..geometry.sampling import sample_points
 
     minimum = max(1, min(16, count // max(len(shape.parts), 1)))
     if minimum * len(shape.parts) > count:
@@ -56,7 +56,7 @@ def shape_cloud(shape, category: str, count: int = POINTS, seed: int = 0):
 
 
 def cloud_set(shapes, category: str, count: int = POINTS, seed: int = 0) -> dict:
-    """The cloud set of ``shapes`` (a list of :class:`fame.shape.Shape`).
+    """The cloud set of ``shapes`` (a list of :class:`fame.geometry.shape.Shape`).
 
     Shape ``i`` is sampled with seed ``seed + i``.
     """
@@ -178,8 +178,8 @@ def read_set(path, need_labels: bool = False) -> dict:
 def export(paths, category: str, out, count: int = POINTS, seed: int = 0, h5: bool = True,
            log=None) -> dict:
     """Export the shapes of files and folders to a cloud set; returns a summary."""
-    from ..render import shape_files
-    from ..shape import load_shape
+    from ..views.render import shape_files
+    from ..geometry.shape import load_shape
 
     class_names(category)
     shapes = [load_shape(f) for p in paths for f in shape_files(p)]

@@ -85,7 +85,7 @@ def evolved_shapes(evolution_dir, category=None, min_score=None) -> tuple:
 
     Returns
     -------
-    kept : list of fame.shape.Shape
+    kept : list of fame.geometry.shape.Shape
     dropped : list of str
         The ids of the ranked offspring left out, in rank order.
 
@@ -94,7 +94,7 @@ def evolved_shapes(evolution_dir, category=None, min_score=None) -> tuple:
     FameError
         If no offspring is ranked, or none is kept.
     """
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     evolution_dir = Path(evolution_dir)
     gens = sorted((p for p in evolution_dir.glob("gen*") if p.name[3:].isdigit()
@@ -136,8 +136,8 @@ def whole_score(gen_dir, shape_id: str, category: str) -> float:
 
 def standard_shapes(library_dir) -> list:
     """The standard set: every shape of a category's library folder, in file order."""
-    from ..render import shape_files
-    from ..shape import load_shape
+    from ..views.render import shape_files
+    from ..geometry.shape import load_shape
 
     return [load_shape(f) for f in shape_files(library_dir)]
 
@@ -277,7 +277,7 @@ def write_sets(category: str, standard: str, shapes, evolution_dir, out: dict, p
     ----------
     standard : str
         The standard set's name (recorded in the sets as ``standard``).
-    shapes : list of fame.shape.Shape
+    shapes : list of fame.geometry.shape.Shape
         The standard shapes (:func:`standard_set`).
     out : dict
         Paths ``standard`` and ``evolved`` (``.npz``; the ``.h5`` copies go
@@ -329,7 +329,7 @@ def write_tests(category: str, out_dir, test_seed: int, test_count: int, max_rem
     dict
         ``tests.json``.
     """
-    from ..shape import save_shape
+    from ..geometry.shape import save_shape
     from .clouds import cloud_set, write_set
     from .partial import partial_shape, view_cloud_set
     from .real import split_shapes

@@ -39,7 +39,7 @@ def class_legend(classes) -> list:
 def cloud_sheet(shapes, points, labels, classes, png, title: str, captions=None,
                 tile: int = 220, columns: int | None = None) -> None:
     """A contact sheet of shapes with their points coloured by class over a ghost of each."""
-    from ..render import render_sheet
+    from ..views.render import render_sheet
 
     overlays = [(p, class_rgb(lab, classes)) for p, lab in zip(points, labels)]
     render_sheet(shapes, png, columns=columns, tile=tile, title=title, captions=captions,
@@ -96,7 +96,7 @@ def segmentation_sheet(shapes_dir, sets, models: dict, png, count: int = 6) -> d
     dict
         The ids shown and each model's accuracy on each.
     """
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .pointnet import load_model, matched_labels, predict
 
     data = pooled(sets)
@@ -126,7 +126,7 @@ def segmentation_sheet(shapes_dir, sets, models: dict, png, count: int = 6) -> d
 def sets_gallery(sets, shapes_dir, png, shown: int, what: str) -> int:
     """A contact sheet of cloud sets' shapes, points coloured by class over the shapes found
     by id under ``shapes_dir``: the first ``shown`` shapes, shared evenly between the sets."""
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     data = pooled(sets)
     sizes = data["sizes"]

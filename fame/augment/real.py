@@ -114,7 +114,7 @@ def import_split(source, out_dir, category: str, seed: int, validation: float, t
     parents : int
         Real standard shapes to breed from: the first this many of the
         standard set whose relation graph is connected.
-    params : fame.preprocess.PreprocessParams
+    params : fame.geometry.preprocess.PreprocessParams
         For the parents' contacts.
 
     Returns
@@ -132,8 +132,8 @@ def import_split(source, out_dir, category: str, seed: int, validation: float, t
     """
     from ..atomic import write_json
     from ..importer import import_shape
-    from ..preprocess import contacts
-    from ..shape import load_shape
+    from ..geometry.preprocess import contacts
+    from ..geometry.shape import load_shape
 
     out_dir = Path(out_dir)
     shapes_dir = out_dir / "shapes"
@@ -186,7 +186,7 @@ def read_split(split_dir) -> dict:
 
 def split_shapes(split_dir, which: str) -> list:
     """The shapes of one set of the split (``standard``, ``validation`` or ``test``)."""
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     split = read_split(split_dir)
     return [load_shape(split["shapes"][sid]) for sid in split[which]]

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import FameError
 from .clones import THRESHOLD
-from ..solids import Solid
+from ..geometry.solids import Solid
 from .overlap import VOXELS, worst_overlap
 
 #: Thresholds of the checks (see the module doc).
@@ -43,7 +43,7 @@ LIMITS = {"overlap": 0.30, "scale_low": 0.4, "scale_high": 2.5, "aspect": 4.0,
 
 # ------------------------------------------------------------------ measures
 def solids(shape) -> dict:
-    """Part id -> its :class:`~fame.solids.Solid`, at 1/:data:`VOXELS` of the
+    """Part id -> its :class:`~fame.geometry.solids.Solid`, at 1/:data:`VOXELS` of the
     shape's longest box side."""
     pitch = float(np.ptp(shape.vertices, axis=0).max()) / VOXELS
     return {pid: Solid(shape.part_mesh(pid), pitch) for pid in shape.part_ids
@@ -60,7 +60,7 @@ def scale_changes(shape, originals) -> list:
 
     ``originals(shape_id)`` gives an original shape, or ``None`` when unknown.
     """
-    from .compose import source
+    from ..geometry.compose import source
 
     out = []
     for part in shape.parts:
@@ -135,7 +135,7 @@ def audit(results, shown: int = 24, log=print) -> dict:
         Where the evolution has no union yet, or a shape it lists is missing.
     """
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .offspring import paths
 
     results = Path(results)

@@ -43,7 +43,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import FameError
-from . import placement
+from ..geometry import placement
 from .overlap import INTERPENETRATION
 from .plans import TAG_DIGITS, offspring_id, plan_digest
 from .pool import (allowed_outgoing, can_rejoin, evolution_groups, labels_of, neighbours,
@@ -64,7 +64,7 @@ class Member:
 
     Attributes
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         With its labels (given or carried).
     contacts : dict
         Its contacts artefact.
@@ -153,8 +153,8 @@ def draw(all_moves: list, count: int, seed: int, generation: int) -> list:
 
 def pieces(shape, params) -> int:
     """How many connected pieces a composed shape's relation graph has (the offspring job's
-    connectivity test, :func:`fame.contacts.relation_graph` of its contacts)."""
-    from ..contacts import find_contacts
+    connectivity test, :func:`fame.geometry.contacts.relation_graph` of its contacts)."""
+    from ..geometry.contacts import find_contacts
 
     found = find_contacts(shape, params.contact_threshold, params.contact_spread,
                           params.contact_samples, params.seed)
@@ -177,7 +177,7 @@ class Builder:
         The offspring's id.
     allowed_groups : list of Group
         The target's groups that may leave it (no required label).
-    bounds : fame.evolution.placement.Bounds, optional
+    bounds : fame.geometry.placement.Bounds, optional
         How far a placed part may change against its source.
     """
 
@@ -199,7 +199,7 @@ class Builder:
 
     def exchange(self, outgoing, donor: Member, incoming, label=None, note=None) -> None:
         """Exchange ``outgoing`` parts of the offspring for ``incoming`` parts of ``donor``."""
-        from .compose import exchange
+        from ..geometry.compose import exchange
 
         offset = max(self.shape.part_ids) + 1
         try:
@@ -219,7 +219,7 @@ class Builder:
             If the offspring has none of the labels around the group in its
             donor, or the place is taken by a part no allowed group holds.
         """
-        from .compose import insert
+        from ..geometry.compose import insert
 
         offset = max(self.shape.part_ids) + 1
         try:
@@ -252,7 +252,7 @@ class Builder:
         keep = [pid for pid in self.shape.part_ids if pid not in set(outgoing)]
         if not keep:
             raise Dropped("deletion would leave no part")
-        from .compose import inherited
+        from ..geometry.compose import inherited
 
         shape = self.shape.subset(keep, shape_id=self.id)
         shape.parts = [inherited(p, self.shape.id, p.id) for p in shape.parts]
@@ -440,9 +440,9 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     inputs : str
         A digest of the population's artefacts (``selected.json`` holds one per
         shape); it enters the plan's digest, so a remade parent makes another plan.
-    params : fame.preprocess.PreprocessParams, optional
+    params : fame.geometry.preprocess.PreprocessParams, optional
         The contact detection of the connectivity test (default parameters if not given).
-    bounds : fame.evolution.placement.Bounds, optional
+    bounds : fame.geometry.placement.Bounds, optional
         How far a placed part may change against its source (recorded in the plan's
         ``bounds``, which its replay uses).
     interpenetration : float, optional
@@ -458,7 +458,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
         ``digest`` and ``tag`` (:mod:`fame.evolution.plans`): the candidates'
         ids are ``genN_TAG_oNNNN``.
     shapes : dict
-        Candidate id -> composed :class:`fame.shape.Shape` of the kept ones.
+        Candidate id -> composed :class:`fame.geometry.shape.Shape` of the kept ones.
     """
     from ..functionality.matching import shape_units
     from . import clones
@@ -478,7 +478,7 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
     seen = {signature(m.shape): sid for sid, m in population.items()}
     candidates, shapes, parent_points, composed = [], {}, {}, {}
     if params is None:
-        from ..preprocess import PreprocessParams
+        from ..geometry.preprocess import PreprocessParams
 
         params = PreprocessParams()
     for k, move in enumerate(drawn):
@@ -570,7 +570,7 @@ def replay(entry: dict, population: dict, generation: int, bounds=None):
 
 
 def plan_bounds(data: dict):
-    """The :class:`~fame.evolution.placement.Bounds` a plan was composed with."""
+    """The :class:`~fame.geometry.placement.Bounds` a plan was composed with."""
     b = data.get("bounds")
     return placement.Bounds(tuple(b["scale"]), b["aspect"]) if b else placement.BOUNDS
 

@@ -34,7 +34,7 @@ def evolve(out_dir, parents: dict, settings: dict, model_files, params, workers:
         :func:`fame.evolution.crossover.moves`).
     model_files : list of path
         The category models (``CATEGORY.npz``).
-    params : fame.preprocess.PreprocessParams
+    params : fame.geometry.preprocess.PreprocessParams
     workers : int
         Offspring shards scored at once: 1 scores them in this process, more
         in spawned single-threaded processes (which re-import the main

@@ -23,8 +23,8 @@ from ..schemas import read_json, validate
 
 def _symmetry_counts(parts, parent_id: str) -> Counter:
     """Per symmetry group (named as an offspring names it), how many parts a parent has."""
-    from ..shape import Part
-    from .compose import inherited
+    from ..geometry.shape import Part
+    from ..geometry.compose import inherited
 
     counts = Counter()
     for p in parts:
@@ -65,9 +65,9 @@ def write_evolved(start_path, candidates_paths, ranked_paths, selected_paths, ou
     out : object
         Paths ``ranked``, ``gallery``, ``lineage``, ``stats``.
     """
-    from ..gallery import rank, render_gallery
-    from ..render import render_message
-    from ..shape import load_shape
+    from ..views.gallery import rank, render_gallery
+    from ..views.render import render_message
+    from ..geometry.shape import load_shape
     from .clones import distinct
     from .selections import valid_ids
     from .lineage import ancestry, lineage_picture

@@ -48,7 +48,7 @@ def offspring_descriptor(plan: dict, gen_dir, sid: str):
     """An offspring's light field descriptor; a broken or missing one is refused with the way
     to remake it (delete it and the shard artefact whose job made it: that job then remakes
     this offspring alone and reuses the others)."""
-    from .. import lfd
+    from ..views import lfd
     from .offspring import paths
 
     path = paths(gen_dir, sid)["lfd"]
@@ -63,8 +63,8 @@ def offspring_descriptor(plan: dict, gen_dir, sid: str):
 def generation_clones(valid, records: dict, gen_dir, rank_by: str) -> dict:
     """The valid offspring of a generation that are clones of a better ranked one
     (:func:`fame.evolution.clones.distinct`): id -> ``{"clone_of", "chamfer"}``."""
-    from ..gallery import rank
-    from ..shape import load_shape
+    from ..views.gallery import rank
+    from ..geometry.shape import load_shape
     from .clones import distinct
     from .offspring import paths
 
@@ -87,9 +87,9 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
     gen_dir : path
         ``results/genN`` (descriptors are read from ``lfd/``).
     """
-    from .. import lfd
-    from ..diversity import diverse_artefact
-    from ..gallery import rank
+    from ..views import lfd
+    from ..views.diversity import diverse_artefact
+    from ..views.gallery import rank
 
     gen_dir = Path(gen_dir)
     records = {r["id"]: r for s in shards for r in s["records"]}

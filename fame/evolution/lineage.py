@@ -7,7 +7,7 @@ row (its generation among those present, generation 0 on top) and a column,
 ordering every row by the mean position of its parents (and, in one sweep
 back up, of its children) so that lines cross little; :func:`lineage_picture`
 draws the tree as a PNG with one band per generation, a thumbnail of every
-shape (parts coloured by label, see :mod:`fame.render`), straight lines from
+shape (parts coloured by label, see :mod:`fame.views.render`), straight lines from
 each parent to its children under the thumbnails, the shown shapes framed and
 the label legend at the bottom.
 """
@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 
-from .. import render
+from ..views import render
 from ..errors import FameError
 
 #: Colour of the frame around a shown shape.
@@ -284,7 +284,7 @@ def lineage_picture(nodes: dict, shapes: dict, shown, png, title: str | None = N
         ``id -> {"generation": int, "parents": [ids]}`` for every shape of the
         evolution (see :func:`ancestry`).
     shapes : dict
-        ``id -> fame.shape.Shape``, at least for the shown shapes' ancestry.
+        ``id -> fame.geometry.shape.Shape``, at least for the shown shapes' ancestry.
     shown : iterable of str
         The ids whose family tree is drawn.
     png : str or os.PathLike

@@ -34,7 +34,7 @@ from ..errors import FameError
 from ..schemas import read_json
 from .crossover import plan_bounds
 from .overlap import INTERPENETRATION
-from .placement import BOUNDS, Bounds
+from ..geometry.placement import BOUNDS, Bounds
 
 #: Record format; a record of another format is never reused (what it holds has changed).
 FORMAT = "fame-offspring-record/5"
@@ -116,7 +116,7 @@ def too_low(shape, population: dict):
     ``None``."""
     import numpy as np
 
-    from ..functionality.room import metres_per_unit
+    from ..geometry.units import metres_per_unit
 
     def height(s):
         return float(np.ptp(s.vertices[:, 2])) * metres_per_unit(s)
@@ -182,16 +182,16 @@ def process(entry: dict, population: dict, models: dict, params, search: SearchS
         times[name] = times.get(name, 0.0) + now - clock[0]
         clock[0] = now
 
-    from ..contacts import relation_graph
+    from ..geometry.contacts import relation_graph
     from ..functionality.matching import (match_shape, scores_artefact, searched_categories,
                                           shape_units)
     from ..functionality.properties import ShapeProperties
     from ..functionality.room import backs, rooms
-    from ..lfd import descriptor, save_descriptor
-    from ..preprocess import contacts, groups, sample
-    from ..sampling import save_points
-    from ..shape import save_shape
-    from ..validity import Validity
+    from ..views.lfd import descriptor, save_descriptor
+    from ..geometry.preprocess import contacts, groups, sample
+    from ..geometry.sampling import save_points
+    from ..geometry.shape import save_shape
+    from ..geometry.validity import Validity
     from .crossover import replay
     from .overlap import worst_overlap
     from .pool import labels_of, signature

@@ -1,6 +1,6 @@
 """Interpenetration: how far a part of one original shape sinks into a part of another.
 
-Every part is a :class:`fame.solids.Solid` (exact for closed convex parts, else
+Every part is a :class:`fame.geometry.solids.Solid` (exact for closed convex parts, else
 voxels at 1/:data:`VOXELS` of the shape's longest box side).
 :func:`worst_overlap` gives, over the pairs of parts of different original
 shapes (``meta.source``), the largest share of the smaller part's volume
@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..solids import Solid
+from ..geometry.solids import Solid
 
 #: Voxels along the longest side of a shape's box (parts that are not closed and convex).
 VOXELS = 64
@@ -35,7 +35,7 @@ def worst_overlap(shape, parts: dict | None = None) -> dict:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
     parts : dict, optional
         Part id -> :class:`Solid`; the missing ones of the parts whose boxes meet a part
         of another origin are made here (at 1/:data:`VOXELS` of the shape's longest box
@@ -48,7 +48,7 @@ def worst_overlap(shape, parts: dict | None = None) -> dict:
         ``[smaller, larger]`` and their ``origins``; ``share`` 0 and ``parts``
         ``None`` where no such parts meet.
     """
-    from .compose import source
+    from ..geometry.compose import source
 
     origins = {p.id: source(p, shape.id)["shape"] for p in shape.parts}
     boxes = _boxes(shape)

@@ -1,6 +1,6 @@
 """The part groups evolution exchanges, and where every part came from.
 
-Preprocessing grows many part groups per shape (:mod:`fame.groups`: a cart has
+Preprocessing grows many part groups per shape (:mod:`fame.geometry.groups`: a cart has
 over a hundred, most of them a base group with one symmetric part or one
 unlabeled part more). Evolution works on a smaller pool, as the seed's does (17
 part groups for four shapes): :func:`evolution_groups` keeps whole symmetry
@@ -9,7 +9,7 @@ groups (and one lone symmetric part per group, to break symmetries), at most
 apart, and never the whole shape.
 
 Every part of an offspring records its original shape and part
-(``meta.source``, see :func:`fame.evolution.compose.source`); a shape's
+(``meta.source``, see :func:`fame.geometry.compose.source`); a shape's
 *signature* is the set of those sources, so two offspring made of the same
 parts from the same sources are duplicates (:func:`signature`).
 """
@@ -88,7 +88,7 @@ def evolution_groups(shape, groups: dict, max_added: int = MAX_ADDED) -> list:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape, its parts' labels carried or given.
     groups : dict
         Its groups artefact (``schemas/groups.schema.json``).
@@ -123,7 +123,7 @@ def evolution_groups(shape, groups: dict, max_added: int = MAX_ADDED) -> list:
 
 def part_source(part, shape_id: str) -> str:
     """``SHAPE:PART`` of a part's original shape and part."""
-    from .compose import source
+    from ..geometry.compose import source
 
     origin = source(part, shape_id)
     return f"{origin['shape']}:{origin['part']}"

@@ -98,7 +98,7 @@ def source_files(source: dict) -> dict:
 def parent_shape(sid: str, source: dict):
     """The shape of one initial parent, with its id set."""
     from ..library import generate
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     if source["kind"] == "library":
         shape = generate(source["category"], source["seed"], source["index"])
@@ -127,9 +127,9 @@ def prepare_parent(shape, models: dict, params, out: dict, labels=None) -> dict:
     from ..atomic import write_json
     from ..functionality.properties import ShapeProperties
     from ..functionality.scoring import apply_labels, shape_labels
-    from ..preprocess import contacts, groups, sample
-    from ..sampling import save_points
-    from ..shape import save_shape
+    from ..geometry.preprocess import contacts, groups, sample
+    from ..geometry.sampling import save_points
+    from ..geometry.shape import save_shape
     from .pool import evolution_groups
 
     cloud = sample(shape, params)
@@ -164,9 +164,9 @@ def member_files(shape_path) -> dict:
 def load_population(selected: dict, max_added: int) -> dict:
     """The population a ``selected.json`` names: id -> :class:`~.crossover.Member`."""
     from ..functionality.scoring import apply_labels
-    from ..preprocess import read_contacts
+    from ..geometry.preprocess import read_contacts
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .crossover import Member
 
     out = {}

@@ -19,12 +19,12 @@ from ..errors import FameError
 
 def _offspring(results, generations):
     """``(shape, props, graph)`` of every valid offspring of some generations."""
-    from ..contacts import relation_graph
+    from ..geometry.contacts import relation_graph
     from ..functionality.properties import ShapeProperties
-    from ..preprocess import read_contacts
-    from ..sampling import load_points
+    from ..geometry.preprocess import read_contacts
+    from ..geometry.sampling import load_points
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .selections import valid_ids
 
     for gen in generations:

@@ -47,7 +47,7 @@ def evolution_checks(checks) -> dict:
     Returns
     -------
     dict
-        ``bounds`` (:class:`fame.evolution.placement.Bounds`) and ``interpenetration``.
+        ``bounds`` (:class:`fame.geometry.placement.Bounds`) and ``interpenetration``.
 
     Raises
     ------
@@ -55,7 +55,7 @@ def evolution_checks(checks) -> dict:
         For a value out of range, naming the key and what was expected.
     """
     from .overlap import INTERPENETRATION
-    from .placement import MAX_ASPECT, SCALE_RANGE, Bounds
+    from ..geometry.placement import MAX_ASPECT, SCALE_RANGE, Bounds
 
     checks = dict(checks or {})
     unknown = sorted(set(checks) - {"scale_range", "max_aspect", "interpenetration"})

@@ -156,9 +156,9 @@ def selected(ranked_path, candidates_path, selection, keep: int, out, log=print)
 
 def generation_gallery(ranked_path, candidates_path, png, shown: int, log=print) -> list:
     """A generation's gallery: its ranked offspring, best first."""
-    from ..gallery import render_gallery
-    from ..render import render_message
-    from ..shape import load_shape
+    from ..views.gallery import render_gallery
+    from ..views.render import render_message
+    from ..geometry.shape import load_shape
     from .offspring import paths
 
     ranked = read_json(ranked_path, "ranked")
@@ -189,8 +189,8 @@ def thumbnails(index_path, out_dir, size: int, log=print) -> list:
     ``index_path`` is the generation's ``candidates.json`` (its valid offspring are drawn) or,
     for generation 0, its ``selected.json`` (every initial parent is drawn).
     """
-    from ..render import thumbnails as draw
-    from ..shape import load_shape
+    from ..views.render import thumbnails as draw
+    from ..geometry.shape import load_shape
     from .offspring import paths
     from .selections import generation_ids
 

@@ -229,7 +229,7 @@ def heldout(models, seed=1, count=10, log=None, bank=None, stacker=None) -> dict
     with a ``stacker`` too (:func:`fame.functionality.stacking.load`), ``stacked_top1`` is
     the share the learned route names right.
     """
-    from ..lfd import descriptor
+    from ..views.lfd import descriptor
     from ..library import generate
     from .recognition import ROUTE, named, neighbours
     from .stacking import name as learned
@@ -316,7 +316,7 @@ def spaces(models, seed=1, count=10) -> dict:
         tolerances; and ``space_per_type``, the four rates per interaction type.
     """
     from ..library import generate
-    from ..preprocess import PreprocessParams, sample
+    from ..geometry.preprocess import PreprocessParams, sample
     from .scenes import SPACE, dense_weights, simulate
 
     rng = np.random.default_rng(seed)
@@ -399,7 +399,7 @@ HYBRID_PAIRS = [("chair", "desk"), ("chair", "table"), ("shelf", "cart"), ("stoo
 
 def hybrids(models, seed=2, per_pair=2) -> dict:
     """Whole-hybrid score vs the parent's own parts, per parent category (raw scores)."""
-    from ..evolution.compose import join
+    from ..geometry.compose import join
     from ..library import generate
 
     rows = []
@@ -454,7 +454,7 @@ def ikea(models, data=None) -> dict:
     from ..errors import FameError
     from ..importer import import_shape
     from ..datasets import ikea_models
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     models_dirs = ikea_models(data)
     if not models_dirs:

@@ -82,7 +82,7 @@ def load_recipes(path) -> list:
 
 def make_hybrids(recipes, parents_dir) -> list:
     """Compose the hybrids of ``recipes`` from the shapes ``parents_dir/ID.json``."""
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     parents = {}
     for r in recipes:
@@ -94,8 +94,8 @@ def make_hybrids(recipes, parents_dir) -> list:
 
 def analyse(shape, params):
     """Analysis points and relation graph of a hybrid (default preprocessing)."""
-    from ..contacts import relation_graph
-    from ..preprocess import contacts, sample
+    from ..geometry.contacts import relation_graph
+    from ..geometry.preprocess import contacts, sample
     from .properties import ShapeProperties
 
     return ShapeProperties.from_cloud(sample(shape, params)), relation_graph(contacts(shape, params))
@@ -229,7 +229,7 @@ def write(hybrids, models, params, repeats, output, log=None) -> dict:
     """
     from ..atomic import atomic_path, write_json
     from ..schemas import validate
-    from ..shape import save_shape
+    from ..geometry.shape import save_shape
 
     hybrids_dir, scores_dir = Path(output.hybrids), Path(output.scores)
     for shape in hybrids:
@@ -270,7 +270,7 @@ def split_timings(result) -> tuple:
 def sheets_from_files(report, hybrids_dir, out_dir) -> list:
     """:func:`render_sheets` from the experiment's JSON and hybrids folder."""
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     result = read_json(report)
     hybrids = [load_shape(Path(hybrids_dir) / f"{s['id']}.json") for s in result["shapes"]]
@@ -339,7 +339,7 @@ def render_sheets(hybrids, result, out_dir, tile: int = 220) -> list:
     one row per run its best partial shape per category, captioned with the
     score. Returns the PNG paths.
     """
-    from ..render import render_sheet
+    from ..views.render import render_sheet
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -380,7 +380,7 @@ def crossover_candidates(parents: dict, params, seed: int = 0):
 
     Per ordered pair ``(a, b)``: every part group of ``a`` but the whole shape
     exchanged for every labeled part group of ``b``, and every labeled group of
-    ``b`` inserted into ``a`` (:mod:`fame.groups`). A recipe is a dict as in
+    ``b`` inserted into ``a`` (:mod:`fame.geometry.groups`). A recipe is a dict as in
     ``data/hybrids.yaml`` (``place`` ``exchange`` with ``replaced``, or ``insert``).
 
     Returns
@@ -392,7 +392,7 @@ def crossover_candidates(parents: dict, params, seed: int = 0):
     import itertools
     import random
 
-    from ..preprocess import contacts, groups
+    from ..geometry.preprocess import contacts, groups
 
     found_contacts = {k: contacts(s, params) for k, s in parents.items()}
     found_groups = {k: groups(s, found_contacts[k], params)["groups"] for k, s in parents.items()}
@@ -412,11 +412,11 @@ def crossover_candidates(parents: dict, params, seed: int = 0):
 
 def compose_recipe(recipe, parents: dict, contacts=None):
     """The hybrid of one recipe (``beside``, ``on_top``, ``exchange`` or ``insert``), placed
-    as the seed places it (:data:`fame.evolution.placement.THESIS`: no bounds, no snap):
+    as the seed places it (:data:`fame.geometry.placement.THESIS`: no bounds, no snap):
     the experiment measures the searches on the thesis's kind of hybrid, not evolution's
     checks."""
-    from ..evolution.compose import exchange, insert, join
-    from ..evolution.placement import THESIS
+    from ..geometry.compose import exchange, insert, join
+    from ..geometry.placement import THESIS
 
     a, b = parents[recipe["a"]], parents[recipe["b"]]
     contacts = contacts or {}
@@ -446,7 +446,7 @@ def crossover_offspring(parents: dict, models, params, count: int, seed: int = 0
 
     Returns
     -------
-    list of (fame.shape.Shape, ShapeProperties, networkx.Graph)
+    list of (fame.geometry.shape.Shape, ShapeProperties, networkx.Graph)
     """
     from .matching import PartialShapes
 

@@ -12,7 +12,7 @@ Common rules (Algorithms 2-4 of the seed):
   panels) is one unit; a part without a symmetry group is a unit of its own.
   Removing one of four legs never makes a better partial shape of anything, and
   units keep the searches at the size the seed's shapes have (about 8).
-* Disconnected partial shapes (relation graph, :mod:`fame.validity`) are never
+* Disconnected partial shapes (relation graph, :mod:`fame.geometry.validity`) are never
   scored. The combinatorial, simplified and exact searches skip unstable ones;
   the beam searches keep them with 0.1 taken from their normalised score (the
   thesis takes it from the raw score, whose spread is wider there than ours;
@@ -59,7 +59,7 @@ import numpy as np
 from dataclasses import dataclass, field
 
 from ..errors import FameError
-from ..validity import Validity
+from ..geometry.validity import Validity
 from .bank import ModelBank
 from .exact import GOALS, exact
 from .model import prepare
@@ -133,7 +133,7 @@ class PartialShapes:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
     props : fame.functionality.properties.ShapeProperties
         Analysis points of the whole shape; a partial shape keeps its parts' points.
     graph : networkx.Graph
@@ -527,7 +527,7 @@ def scores_artefact(ps: PartialShapes, result: Match) -> dict:
     It holds no timing, so that the same inputs give the same bytes; the search's
     seconds are in ``result.seconds`` for logs and benchmarks.
     """
-    from .room import size_of
+    from ..geometry.units import size_of
 
     ps.rooms_blocked()  # measures the rooms where no search needed them
     categories = {}

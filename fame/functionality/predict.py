@@ -22,7 +22,7 @@ def predict_category(shape, models, bank=None, route=None, stacker=None) -> dict
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
     models : dict
         ``{category: CategoryModel}`` (see :func:`fame.functionality.scoring.load_models`).
     bank : tuple, optional
@@ -53,7 +53,7 @@ def predict_category(shape, models, bank=None, route=None, stacker=None) -> dict
         joint = {c: v[1] for c, v in scores.items()}
         best = top1(scores)
     else:
-        from ..lfd import descriptor
+        from ..views.lfd import descriptor
 
         near = neighbours(descriptor(shape), bank)
         if stacker is not None:
@@ -89,7 +89,7 @@ def categorise(json_path, models, bank=None, stacker=None) -> dict | None:
         The prediction (see :func:`predict_category`), or ``None`` when the
         shape already had a category.
     """
-    from ..shape import load_shape, save_shape
+    from ..geometry.shape import load_shape, save_shape
 
     shape = load_shape(json_path)
     if shape.categories:

@@ -99,14 +99,14 @@ class ShapeProperties:
 
     @classmethod
     def of_shape(cls, shape) -> "ShapeProperties":
-        """Properties of a shape's default analysis points (see :mod:`fame.preprocess`)."""
-        from ..preprocess import PreprocessParams, sample
+        """Properties of a shape's default analysis points (see :mod:`fame.geometry.preprocess`)."""
+        from ..geometry.preprocess import PreprocessParams, sample
 
         return cls.from_cloud(sample(shape, PreprocessParams()))
 
     @classmethod
     def from_cloud(cls, cloud) -> "ShapeProperties":
-        """Compute the part-wise properties of a :class:`fame.sampling.PointCloud`."""
+        """Compute the part-wise properties of a :class:`fame.geometry.sampling.PointCloud`."""
         fixed = np.empty((len(cloud), 4))
         fixed[:, 0] = (cloud.normals[:, 2] + 1) / 2
         for pid in np.unique(cloud.part):

@@ -48,13 +48,13 @@ class Scored:
     properties and its light field descriptor."""
 
     def loaded(self):
-        """The shape itself (:class:`fame.shape.Shape`)."""
+        """The shape itself (:class:`fame.geometry.shape.Shape`)."""
         raise NotImplementedError
 
     @cached_property
     def cloud(self):
-        """The shape's analysis points (:func:`fame.preprocess.sample`, default parameters)."""
-        from ..preprocess import PreprocessParams, sample
+        """The shape's analysis points (:func:`fame.geometry.preprocess.sample`, default parameters)."""
+        from ..geometry.preprocess import PreprocessParams, sample
 
         return sample(self.loaded(), PreprocessParams())
 
@@ -67,8 +67,8 @@ class Scored:
 
     @cached_property
     def lfd(self):
-        """Its light field descriptor (:func:`fame.lfd.descriptor`)."""
-        from ..lfd import descriptor
+        """Its light field descriptor (:func:`fame.views.lfd.descriptor`)."""
+        from ..views.lfd import descriptor
 
         return descriptor(self.loaded())
 
@@ -108,7 +108,7 @@ class RealModel(Scored):
 
     def loaded(self):
         """The imported shape."""
-        from ..shape import load_shape
+        from ..geometry.shape import load_shape
 
         return load_shape(self.path)
 
@@ -183,7 +183,7 @@ def import_real(sets, work, root=None, log=None):
     """
     from ..datasets import product_of, real_set_models
     from ..importer import import_shape
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from ..vocab import CATEGORIES
 
     models, skipped = [], []
@@ -270,7 +270,7 @@ def upright_fold(library, train, test) -> list:
 def labelled(model: RealModel, label_models):
     """The real model's shape with part labels: its truth, else predicted by the model
     of its category (:func:`fame.functionality.scoring.label_parts`)."""
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .scoring import label_parts
 
     shape = load_shape(model.path)
@@ -385,7 +385,7 @@ def score_real(models, model: RealModel, accept, bank=None) -> dict:
     and its ``proportions`` (:func:`fame.functionality.stacking.proportions`), for the
     recognition routes.
     """
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
     from .evaluation import all_scores, margin, top1
     from .recognition import neighbours
     from .scoring import label_parts

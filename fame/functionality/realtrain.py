@@ -68,9 +68,9 @@ def prepare_real_set(name, out, library_models, root=None, held_out=(), log=prin
     """
     from ..atomic import write_json
     from ..datasets import real_set_models
-    from ..sampling import save_points
+    from ..geometry.sampling import save_points
     from ..schemas import validate
-    from ..shape import save_shape
+    from ..geometry.shape import save_shape
     from .realcv import import_real, labelled
     from .scenes import simulate
 
@@ -163,8 +163,8 @@ def real_training_examples(set_dirs, per_category: int, seed: int = 0, log=None)
 def real_bank_rows(set_dirs, per_category: int, seed: int = 0) -> list:
     """``(descriptor, category, id)`` of the drawn real shapes (:func:`drawn_real`), for the
     recognition bank of the models that learn from them."""
-    from ..lfd import descriptor
-    from ..shape import load_shape
+    from ..views.lfd import descriptor
+    from ..geometry.shape import load_shape
 
     return [(descriptor(load_shape(r["dir"] / "shapes" / f"{r['id']}.json")), r["category"],
              r["id"]) for r in drawn_real(set_dirs, per_category, seed)[0]]

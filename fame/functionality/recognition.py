@@ -4,7 +4,7 @@ training shapes by light field descriptor.
 The category models judge hybrids; to name the category of a whole shape that
 comes without one (an import), their normalised scores are joined by a second,
 independent opinion: the categories of the shape's ``k`` nearest training
-shapes under the light field descriptor (:mod:`fame.lfd`), which compares how
+shapes under the light field descriptor (:mod:`fame.views.lfd`), which compares how
 shapes look from all sides. The shape is named
 
     argmax_c  score_c + beta * share_c
@@ -38,12 +38,12 @@ def neighbours(descriptor, bank, n: int = NEIGHBOURS) -> list:
     Parameters
     ----------
     descriptor : numpy.ndarray
-        The shape's light field descriptor (:func:`fame.lfd.descriptor`).
+        The shape's light field descriptor (:func:`fame.views.lfd.descriptor`).
     bank : tuple
         ``(descriptors, categories)`` of the training shapes: a stacked
         ``(m, L, 10, F)`` array (or a list) and ``m`` category names.
     """
-    from ..lfd import distances_from
+    from ..views.lfd import distances_from
 
     descriptors, categories = bank
     if not len(categories):
@@ -122,8 +122,8 @@ def bank_rows(library_dirs, lfd_dirs) -> list:
     """
     from pathlib import Path
 
-    from ..lfd import descriptor, load_descriptor
-    from ..shape import load_shape
+    from ..views.lfd import descriptor, load_descriptor
+    from ..geometry.shape import load_shape
 
     out = []
     for shapes, lfds in zip(library_dirs, lfd_dirs):

@@ -29,10 +29,10 @@ of its first category from ``data/category_sizes.yaml`` (and says so).
 
 from __future__ import annotations
 
-from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
+
+from ..geometry.units import metres_per_unit
 
 #: Labels of the surfaces a person sits or lies on: every category needs their room.
 SURFACES = ("sitting", "lying")
@@ -56,7 +56,7 @@ OPEN_LABELS, OPEN_NAMES = ("leaning", "grasping"), ("canopy",)
 WALL = 0.25
 #: The highest seat top a person climbs onto, metres above the floor (the library's
 #: seats reach 0.26 to 0.79 m, bar stools about 0.85; the rest leaves room for an
-#: import's estimated size, :func:`size_of`).
+#: import's estimated size, :func:`fame.geometry.units.size_of`).
 SEAT_HIGH = 1.1
 #: The lowest seat top a person sits on, metres above the floor: a seat lying on the
 #: floor, its legs gone, seats no one (the library's seats are 0.26 m or more).
@@ -69,49 +69,6 @@ BACK_RISE = 0.05
 BACK_GAP = 0.15
 #: Voxels along the longest side of a shape's box (the room's columns).
 VOXELS = 64
-#: The typical sizes of the categories (metres of box diagonal).
-SIZES = Path(__file__).resolve().parents[2] / "data" / "category_sizes.yaml"
-
-
-@lru_cache(maxsize=1)
-def category_sizes() -> dict:
-    """Category -> its typical box diagonal in metres (``data/category_sizes.yaml``)."""
-    import yaml
-
-    return {str(k): float(v) for k, v in yaml.safe_load(SIZES.read_text()).items()}
-
-
-def size_of(shape) -> dict:
-    """How many metres one unit of a shape is, and where that comes from.
-
-    Returns
-    -------
-    dict
-        ``metres_per_unit`` and ``from``: ``recorded`` (``meta["size"]``, which
-        imports with manifest units and offspring carry), ``library`` (no
-        normalisation: made in metres), or ``size of a CATEGORY`` (the typical
-        size of the shape's first category, else its predicted one, over its box
-        diagonal), or ``size of the median category`` where it has neither.
-    """
-    recorded = shape.meta.get("size")
-    if recorded and recorded.get("metres_per_unit"):
-        return {"metres_per_unit": float(recorded["metres_per_unit"]),
-                "from": recorded.get("from", "recorded")}
-    if "normalisation" not in shape.meta:
-        return {"metres_per_unit": 1.0, "from": "library"}
-    sizes = category_sizes()
-    known = [c for c in [*shape.categories, shape.meta.get("predicted_category")] if c in sizes]
-    typical = sizes[known[0]] if known else float(np.median(list(sizes.values())))
-    diagonal = float(np.linalg.norm(np.ptp(shape.vertices, axis=0))) or 1.0
-    return {"metres_per_unit": typical / diagonal,
-            "from": f"size of a {known[0]}" if known else "size of the median category"}
-
-
-def metres_per_unit(shape) -> float:
-    """Metres of one unit of ``shape`` (:func:`size_of`)."""
-    return size_of(shape)["metres_per_unit"]
-
-
 def room_columns(part_box, shape_height: float, pitch: float, metres: float):
     """The cells of a surface's room: ``(nx * ny * nz, 3)`` points and the grid's shape, or
     ``None`` where its footprint is too small for a column."""
@@ -140,10 +97,10 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         With its parts' labels.
     solids : dict, optional
-        Part id -> :class:`fame.solids.Solid` (made here where not given).
+        Part id -> :class:`fame.geometry.solids.Solid` (made here where not given).
     labels : tuple of str
         The labels whose parts' rooms are measured (:data:`SURFACES`, or a key of
         :data:`LOADS`).
@@ -157,7 +114,7 @@ def rooms(shape, solids=None, labels=SURFACES) -> list:
         :data:`SEAT_LOW`), ``blocked`` (``fill > FILL``, ``high`` or ``low``) and
         ``blocked_by`` (the parts that cover columns, most first).
     """
-    from ..solids import Solid
+    from ..geometry.solids import Solid
 
     surfaces = [p for p in shape.parts if p.label in labels
                 and (shape.face_part == p.id).any()]

@@ -106,9 +106,9 @@ def simulate(shape, cloud) -> dict:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         A training shape whose parts carry functionality labels.
-    cloud : fame.sampling.PointCloud
+    cloud : fame.geometry.sampling.PointCloud
         Its sampled points.
 
     Returns
@@ -153,9 +153,9 @@ def write_scenes(shape_dir, points_dir, out_dir, log=print) -> int:
     from pathlib import Path
 
     from ..atomic import write_json
-    from ..sampling import load_points
+    from ..geometry.sampling import load_points
     from ..schemas import validate
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     files = sorted(Path(shape_dir).glob("*.json"))
     for path in files:
@@ -168,7 +168,7 @@ def write_scenes(shape_dir, points_dir, out_dir, log=print) -> int:
 
 def scene_overlay(scene, cloud):
     """Points of a scene's patches and their colours (label colour, darker for low weight)."""
-    from ..render import label_colour
+    from ..views.render import label_colour
 
     pts, rgb = [], []
     for it in scene["interactions"]:
@@ -185,10 +185,10 @@ def scene_sheet(shape_dirs, points_dirs, scene_dirs, png, per_kind=2) -> int:
     """A contact sheet of the first scenes of every kind: patches as coloured dots."""
     from pathlib import Path
 
-    from ..render import render_sheet
-    from ..sampling import load_points
+    from ..views.render import render_sheet
+    from ..geometry.sampling import load_points
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     shapes, overlays = [], []
     for sdir, pdir, cdir in zip(shape_dirs, points_dirs, scene_dirs, strict=True):

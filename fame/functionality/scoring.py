@@ -114,7 +114,7 @@ def label_parts(model, props, parts) -> dict:
 
     Parameters
     ----------
-    parts : list of fame.shape.Part
+    parts : list of fame.geometry.shape.Part
         The shape's parts (their ids and symmetry groups).
     """
     _, feats = props.features()
@@ -183,7 +183,7 @@ def apply_labels(shape, labels: dict):
 
     A shape of no category keeps the artefact's predicted one in
     ``meta["predicted_category"]`` (the size a person's room is measured at takes it,
-    :func:`fame.functionality.room.size_of`).
+    :func:`fame.geometry.units.size_of`).
     """
     for p in shape.parts:
         p.label = labels["labels"].get(str(p.id))

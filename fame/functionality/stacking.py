@@ -92,7 +92,7 @@ def proportions(points, normals, part) -> list:
 def proportions_of(points) -> list:
     """:func:`proportions` of analysis points that carry ``points``, ``normals`` and
     ``part`` (a :class:`~fame.functionality.properties.ShapeProperties` or a
-    :class:`~fame.sampling.PointCloud`)."""
+    :class:`~fame.geometry.sampling.PointCloud`)."""
     return proportions(points.points, points.normals, points.part)
 
 

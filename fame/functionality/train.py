@@ -319,9 +319,9 @@ def load_examples(shape_dirs, points_dirs, scene_dirs, log=None, keep=None) -> l
     """
     from pathlib import Path
 
-    from ..sampling import load_points
+    from ..geometry.sampling import load_points
     from ..schemas import read_json
-    from ..shape import load_shape
+    from ..geometry.shape import load_shape
 
     examples = []
     for sdir, pdir, cdir in zip(shape_dirs, points_dirs, scene_dirs, strict=True):

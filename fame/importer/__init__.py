@@ -1,7 +1,7 @@
 """Import real part-segmented shapes into the shape format (the *segment* stage).
 
 :func:`import_shape` turns one user model into ``ID.json`` + ``ID.ply``
-(see :mod:`fame.shape`); :func:`import_tree` imports a folder of model
+(see :mod:`fame.geometry.shape`); :func:`import_tree` imports a folder of model
 folders, collecting one error per failed model.
 
 Summary
@@ -20,7 +20,7 @@ documented in its module:
   file (label file, PLY face property, OBJ groups / scene nodes, else
   connected components with crumbs merged);
 * :mod:`.parts`: checking and cleaning every part mesh on its own
-  (:func:`fame.cleaning.clean_mesh`); parts stay separate meshes;
+  (:func:`fame.geometry.cleaning.clean_mesh`); parts stay separate meshes;
 * :mod:`.upright`: the up axis is the ``up_axis`` argument, else the
   manifest's ``up_axis``, else (or for ``auto``) detected from the geometry;
   a detection below :data:`KEEP_BELOW` confidence keeps the source's z
@@ -54,7 +54,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import FameError
-from ..shape import Part, Shape, save_shape
+from ..geometry.shape import Part, Shape, save_shape
 from .meshes import CRUMB_AREA, CRUMB_SIZE, PLY_PART_PROPERTIES, read_mesh_file
 from .normalise import UP_ROTATIONS, normalise_meshes, parse_up_axis
 from .parts import SourcePart, prepare_part

@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cleaning import clean_mesh
+from ..geometry.cleaning import clean_mesh
 from ..errors import FameError
 from .parts import SourcePart, check_raw, empty_mesh, submesh, triangle_areas
 

@@ -1,7 +1,7 @@
 """Source parts: checking and cleaning every part mesh on its own.
 
 Every part mesh is checked (triangles present, finite coordinates, non-zero
-area) and cleaned on its own (:func:`fame.cleaning.clean_mesh`); parts stay
+area) and cleaned on its own (:func:`fame.geometry.cleaning.clean_mesh`); parts stay
 separate meshes.
 """
 
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cleaning import clean_mesh
+from ..geometry.cleaning import clean_mesh
 from ..errors import FameError
 
 #: Largest coordinate magnitude accepted (a kilometre in millimetres is 1e6; beyond 1e9 the

@@ -49,7 +49,7 @@ ITERATIONS = 50
 
 
 def shape_meshes(shape) -> list:
-    """The part meshes of a :class:`fame.shape.Shape`, in part order."""
+    """The part meshes of a :class:`fame.geometry.shape.Shape`, in part order."""
     return [shape.part_mesh(pid) for pid in shape.part_ids]
 
 

@@ -1,7 +1,7 @@
 """The procedural furniture library: varied, part-segmented, labelled shapes.
 
 Each category has a module ``fame.library.<category>`` with a function
-``generate(rng, shape_id) -> fame.shape.Shape`` that draws one shape (structure
+``generate(rng, shape_id) -> fame.geometry.shape.Shape`` that draws one shape (structure
 and sizes) from the random generator ``rng``. :func:`generate` and
 :func:`build_library` are the entry points.
 """
@@ -39,7 +39,7 @@ def generate(kind: str, seed: int, index: int = 0):
 
     Returns
     -------
-    fame.shape.Shape
+    fame.geometry.shape.Shape
     """
     if kind not in KINDS:
         raise FameError(f"unknown category {kind!r}; expected one of {', '.join(KINDS)}")
@@ -58,7 +58,7 @@ def build_library(kind: str, count: int, seed: int, out_dir, start: int = 0) -> 
     list of pathlib.Path
         The part-graph files written.
     """
-    from ..shape import save_shape
+    from ..geometry.shape import save_shape
 
     out_dir = Path(out_dir)
     written = []

@@ -2,7 +2,7 @@
 
 Legs, rails, slatted panels, handles, drawers, drawer units, rockers and a
 small :class:`PartList` that collects labelled parts and builds the
-:class:`fame.shape.Shape`. Every helper returns closed trimesh meshes in
+:class:`fame.geometry.shape.Shape`. Every helper returns closed trimesh meshes in
 metres, +Z up, with the front of the object towards -Y. Joined pieces either
 touch face to face or sink :data:`SINK` into each other where a curved surface
 meets another part (a wheel under a leg, a round rail against a round leg).
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..shape import Part, Shape
+from ..geometry.shape import Part, Shape
 from ..vocab import CATEGORY_PART_NAMES, check_label
 from .primitives import EMBED, arc_rocker, box, cylinder, wheel
 

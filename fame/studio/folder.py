@@ -193,7 +193,7 @@ class ResultsFolder:
     def glb(self, sid: str) -> bytes:
         """A shape as binary glTF: one node ``part_ID`` per part in its label's colour, +Y up
         (glTF's convention; the project's +Z up turned about x)."""
-        from ..shape import load_shape
+        from ..geometry.shape import load_shape
         from .model import shape_glb
 
         return shape_glb(load_shape(self.model_files(sid)[0]))

@@ -28,7 +28,7 @@ def shape_glb(shape) -> bytes:
     """
     import trimesh
 
-    from ..render import label_colour
+    from ..views.render import label_colour
 
     vertices = np.asarray(shape.vertices, dtype=np.float64) @ Z_UP_TO_Y_UP.T
     low, high = vertices.min(axis=0), vertices.max(axis=0)

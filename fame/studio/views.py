@@ -47,7 +47,7 @@ def out_of_date(folder: ResultsFolder, n: int) -> list:
 
 
 def _parents_entries(folder: ResultsFolder) -> tuple:
-    from ..render import ordered_labels
+    from ..views.render import ordered_labels
 
     graphs = {sid: folder.read(folder.root / "gen0" / "offspring" / f"{sid}.json")
               for sid in folder.candidates(0)}  # the part graphs; no mesh is needed here
@@ -61,7 +61,7 @@ def _parents_entries(folder: ResultsFolder) -> tuple:
 
 def _offspring_entries(folder: ResultsFolder, n: int) -> tuple:
     from ..evolution.selections import VALID
-    from ..render import ordered_labels
+    from ..views.render import ordered_labels
 
     summary = folder.summary(n)
     ranked = {e["id"]: e for e in folder.read(folder.generation_dir(n) / "ranked.json")["shapes"]}
@@ -105,7 +105,7 @@ def generation(folder: ResultsFolder, n: int, schedule=None) -> dict:
 
     ``schedule`` maps a generation number to the config's constraints for it.
     """
-    from ..render import label_colour, legend_entries
+    from ..views.render import label_colour, legend_entries
     from ..vocab import LABELS
 
     folder.generation_dir(n)
@@ -157,8 +157,8 @@ def _scores(folder: ResultsFolder, gen: int, sid: str, names: dict) -> tuple:
 def shape(folder: ResultsFolder, sid: str) -> dict:
     """A shape's page: its parts with their colours and sources, its scores with what they
     count, its partial shapes and lineage; a dropped candidate's reason."""
-    from ..render import label_colour, legend_entries, labels_present
-    from ..shape import load_shape
+    from ..views.render import label_colour, legend_entries, labels_present
+    from ..geometry.shape import load_shape
 
     gen, entry = folder.locate(sid)
     path = folder.shape_path(sid)

@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from .errors import FameError
+from ..errors import FameError
 
 #: Default share of a set that is kept.
 KEEP_FRACTION = 0.5
@@ -95,11 +95,11 @@ def library_selection(shape_dirs, lfd_dirs, fraction, seed, output, shown: int =
     from pathlib import Path
 
     from . import lfd
-    from .atomic import write_json
+    from ..atomic import write_json
     from .render import render_sheet
-    from .schemas import validate
-    from .shape import load_shape
-    from .vocab import CATEGORIES
+    from ..schemas import validate
+    from ..geometry.shape import load_shape
+    from ..vocab import CATEGORIES
 
     ids, labels, descs, where = [], [], [], {}
     for sdir, ldir in zip(shape_dirs, lfd_dirs, strict=True):

@@ -93,8 +93,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_path
-from .errors import FameError
+from ..atomic import atomic_path
+from ..errors import FameError
 
 #: Silhouette views per light field (the 10 antipodal vertex pairs of a dodecahedron).
 VIEWS = 10
@@ -615,7 +615,7 @@ def descriptor(shape) -> np.ndarray:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         Any shape; only ``vertices``, ``faces`` and ``id`` are used.
 
     Returns
@@ -816,7 +816,7 @@ def precision_at_1(distance, labels) -> dict:
 def descriptors_of_folder(shape_dir, out_dir, log=None) -> list:
     """Write ``out_dir/ID.npy`` for every shape ``ID.json`` of a folder; return the paths."""
     from .render import shape_files
-    from .shape import load_shape
+    from ..geometry.shape import load_shape
 
     written = []
     for path in shape_files(shape_dir):

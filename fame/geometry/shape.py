@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_path, write_json
-from .errors import FameError
-from .schemas import read_json, validate
+from ..atomic import atomic_path, write_json
+from ..errors import FameError
+from ..schemas import read_json, validate
 
 FORMAT = "fame-shape/1"
 

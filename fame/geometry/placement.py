@@ -380,7 +380,7 @@ def context_offsets(shape, group, contacts: dict) -> dict:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The group's source shape.
     group : iterable of int
     contacts : dict

@@ -147,7 +147,7 @@ def find_contacts(shape, threshold_fraction=0.01, spread_fraction=0.05, samples=
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape.
     threshold_fraction : float
         Boundary threshold as a fraction of the bounding-box diagonal (thesis: 1%).

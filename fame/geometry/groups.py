@@ -22,7 +22,7 @@ def base_groups(shape, graph):
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape, with labels and symmetry groups on its parts.
     graph : networkx.Graph
         Its relation graph.
@@ -111,10 +111,10 @@ def part_groups(shape, graph, max_added=4, max_per_base=12):
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape.
     graph : networkx.Graph
-        Its relation graph (see :func:`fame.contacts.relation_graph`).
+        Its relation graph (see :func:`fame.geometry.contacts.relation_graph`).
     max_added : int
         Most parts added to a base group.
     max_per_base : int

@@ -6,14 +6,14 @@ multi-functionality ``s_m``) from their score artefacts
 so a ranking is deterministic. The gallery is a contact sheet of the ranked
 shapes: each tile gives the rank and id, ``s_p`` and ``s_m``, and the
 functionality labels the shape carries, parts coloured by label with one
-legend (:func:`fame.render.render_sheet`: one camera and light for every tile).
+legend (:func:`fame.views.render.render_sheet`: one camera and light for every tile).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from .errors import FameError
+from ..errors import FameError
 
 #: Scores a ranking can sort by.
 RANK_KEYS = ("s_p", "s_m")
@@ -46,7 +46,7 @@ def ranked_artefact(shapes, scores, by: str = "s_p") -> dict:
 
     Parameters
     ----------
-    shapes : list of fame.shape.Shape
+    shapes : list of fame.geometry.shape.Shape
     scores : dict
         Shape id -> its score artefact.
 
@@ -75,7 +75,7 @@ def render_gallery(shapes, ranked: dict, png, title: str | None = None,
 
     Parameters
     ----------
-    shapes : list of fame.shape.Shape
+    shapes : list of fame.geometry.shape.Shape
         At least the shapes of ``ranked``.
     ranked : dict
         A ``ranked.json`` artefact (:func:`ranked_artefact`).
@@ -103,7 +103,7 @@ def render_gallery(shapes, ranked: dict, png, title: str | None = None,
 
 def read_scores(directory, ids) -> dict:
     """Score artefacts ``DIR/ID.json`` of some shapes (validated)."""
-    from .schemas import read_json
+    from ..schemas import read_json
 
     out = {}
     for sid in ids:
@@ -129,11 +129,11 @@ def experiment_gallery(hybrids_dir, scores_dir, run: str, rank_by: str, fraction
         of the hybrids) and ``gallery`` (the PNG).
     """
     from . import lfd
-    from .atomic import write_json
+    from ..atomic import write_json
     from .diversity import diverse_artefact
     from .render import shape_files
-    from .schemas import read_json, validate
-    from .shape import load_shape
+    from ..schemas import read_json, validate
+    from ..geometry.shape import load_shape
 
     shapes = [load_shape(p) for p in shape_files(hybrids_dir)]
     scores = {}

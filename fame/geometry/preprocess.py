@@ -9,8 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .atomic import write_json
-from .schemas import read_json, validate
+from ..atomic import write_json
+from ..schemas import read_json, validate
 
 
 @dataclass(frozen=True)
@@ -53,14 +53,14 @@ class PreprocessParams:
 
 
 def sample(shape, params: PreprocessParams):
-    """Analysis points of a shape (see :func:`fame.sampling.sample_points`)."""
+    """Analysis points of a shape (see :func:`fame.geometry.sampling.sample_points`)."""
     from .sampling import sample_points
 
     return sample_points(shape, params.points, params.min_points_per_part, params.seed)
 
 
 def contacts(shape, params: PreprocessParams) -> dict:
-    """Contacts artefact of a shape (see :func:`fame.contacts.find_contacts`)."""
+    """Contacts artefact of a shape (see :func:`fame.geometry.contacts.find_contacts`)."""
     from .contacts import find_contacts
 
     data = find_contacts(shape, params.contact_threshold, params.contact_spread,
@@ -70,7 +70,7 @@ def contacts(shape, params: PreprocessParams) -> dict:
 
 
 def groups(shape, contacts_data: dict, params: PreprocessParams) -> dict:
-    """Part-groups artefact of a shape (see :func:`fame.groups.part_groups`)."""
+    """Part-groups artefact of a shape (see :func:`fame.geometry.groups.part_groups`)."""
     from .contacts import relation_graph
     from .groups import part_groups
 
@@ -90,7 +90,7 @@ def preprocess_shape(shape, params: PreprocessParams):
 
     Returns
     -------
-    cloud : fame.sampling.PointCloud
+    cloud : fame.geometry.sampling.PointCloud
     contacts : dict
     groups : dict
     """

@@ -21,10 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_path
-from .errors import FameError
-from .shape import FORMAT, load_shape
-from .vocab import LABELS
+from ..atomic import atomic_path
+from ..errors import FameError
+from ..geometry.shape import FORMAT, load_shape
+from ..vocab import LABELS
 
 
 def _rgb(hex_colour: str) -> tuple:
@@ -296,7 +296,7 @@ class TileRenderer:
 
         Parameters
         ----------
-        shape : fame.shape.Shape
+        shape : fame.geometry.shape.Shape
         overlay : tuple of ((k, 3) float, (k, 3) float), optional
             Points and their RGB colours (0..1) to draw as dots over the shape,
             which is then drawn as a translucent grey ghost.
@@ -583,7 +583,7 @@ def render_shape(shape, png, size: int = 800, title: str | None = None) -> None:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape.
     png : str or os.PathLike
         Output file, written atomically.
@@ -648,7 +648,7 @@ def render_sheet(shapes, png, columns: int | None = None, tile: int = 300,
 
     Parameters
     ----------
-    shapes : list of fame.shape.Shape
+    shapes : list of fame.geometry.shape.Shape
         The shapes, drawn row by row.
     png : str or os.PathLike
         Output file, written atomically.

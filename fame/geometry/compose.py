@@ -2,7 +2,7 @@
 
 :func:`exchange` (part group exchange) and :func:`insert` (part group
 insertion) are the thesis's crossover operations (3.2.1), placed by
-:mod:`fame.evolution.placement`; :func:`join` also puts one shape's parts beside or on
+:mod:`fame.geometry.placement`; :func:`join` also puts one shape's parts beside or on
 top of another's, slid until they touch. Every hybrid records in its
 ``lineage`` the parents, their categories, the operation and which parts came
 from which parent (what the simplified search reads).
@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import FameError
-from ..shape import Part, Shape
+from .shape import Part, Shape
 
 #: Cell size (share of the larger box diagonal) of the slide-to-contact test.
 CELL = 0.01
@@ -27,7 +27,7 @@ def _kept(shape, parts):
 
 def _surface(vertices, faces, count=20000, seed=0):
     """Area-weighted surface samples of a triangle mesh, plus its vertices."""
-    from ..solids import surface_points
+    from .solids import surface_points
 
     return surface_points(vertices, faces, count, seed)
 
@@ -98,26 +98,26 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
              contacts_donor=None, bounds=None, snapping: bool = True) -> Shape:
     """Part group exchange: ``incoming`` parts of ``donor`` replace ``outgoing`` of ``target``.
 
-    The incoming group is placed by :mod:`fame.evolution.placement` (box alignment, then
+    The incoming group is placed by :mod:`fame.geometry.placement` (box alignment, then
     contact refinement, the first fit whose scales stay in bounds) and, where it touches
     no kept part, moved against the nearest (:func:`snap`); it is not rotated.
 
     Parameters
     ----------
-    target, donor : fame.shape.Shape
+    target, donor : fame.geometry.shape.Shape
     outgoing, incoming : iterable of int
         Part ids of the group leaving ``target`` and of the group coming from ``donor``.
     contacts_target, contacts_donor : dict, optional
         Their contacts artefacts (computed with the default parameters if not given).
-    bounds : fame.evolution.placement.Bounds, optional
+    bounds : fame.geometry.placement.Bounds, optional
         How far a part may change against its source (the default bounds if not given;
-        :data:`fame.evolution.placement.THESIS` is the seed's own placement).
+        :data:`fame.geometry.placement.THESIS` is the seed's own placement).
     snapping : bool
         Move a group that touches no kept part against the nearest (:func:`snap`).
 
     Returns
     -------
-    fame.shape.Shape
+    fame.geometry.shape.Shape
         The offspring; ``lineage.placement`` records whether the refinement held,
         how many contact pairs it matched and which fit was kept.
 
@@ -127,7 +127,7 @@ def exchange(target, outgoing, donor, incoming, shape_id: str, contacts_target=N
         If no part leaves, every part would leave, or a part id is unknown.
     """
     from . import placement
-    from ..preprocess import PreprocessParams, contacts
+    from .preprocess import PreprocessParams, contacts
 
     outgoing = sorted(set(outgoing))
     keep = sorted(set(target.part_ids) - set(outgoing))
@@ -195,7 +195,7 @@ def snap(kept_vertices, kept_faces, vertices, faces) -> np.ndarray:
 
 def _place(vertices, faces, face_part, placed, priors, anchors=None, bounds=None,
            labeled=()) -> tuple:
-    """A group's vertices placed part by part (:func:`fame.evolution.placement.place_part`,
+    """A group's vertices placed part by part (:func:`fame.geometry.placement.place_part`,
     about each part's ``anchors`` entry; ``labeled``: the parts with a label), and each
     part's new scale against its source."""
     from . import placement
@@ -217,7 +217,7 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=N
 
     The group goes where its offset to its labeled neighbours in ``donor``
     matches the offset to the parts of ``target`` with the same labels
-    (:func:`fame.evolution.placement.insertion_placement`), its parts' scales kept in
+    (:func:`fame.geometry.placement.insertion_placement`), its parts' scales kept in
     ``bounds`` and the group moved against the target where it touches nothing (as for
     :func:`exchange`); it is not rotated.
 
@@ -228,7 +228,7 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=N
         insertion is impossible; the crossover drops such a candidate).
     """
     from . import placement
-    from ..preprocess import PreprocessParams, contacts
+    from .preprocess import PreprocessParams, contacts
 
     if contacts_donor is None:
         contacts_donor = contacts(donor, PreprocessParams())
@@ -294,7 +294,7 @@ def _assemble(a, parts_a, mesh_a, b, parts_b, mesh_b, shape_id, operation, repla
     lineage = {"parents": [a.id, key_b], "operation": operation, "replaced": sorted(replaced),
                "parent_categories": {a.id: list(a.categories), key_b: list(b.categories)},
                "parent_parts": {a.id: sorted(parts_a), key_b: sorted(p + offset for p in parts_b)}}
-    from ..functionality.room import size_of
+    from .units import size_of
 
     size = size_of(a)  # an offspring keeps its target's units
     return Shape(shape_id, sorted(set(a.categories) | set(b.categories)), parts,

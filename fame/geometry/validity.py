@@ -59,9 +59,9 @@ class Validity:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
     graph : networkx.Graph
-        The relation graph over part ids (see :func:`fame.contacts.relation_graph`).
+        The relation graph over part ids (see :func:`fame.geometry.contacts.relation_graph`).
     """
 
     def __init__(self, shape, graph):

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .atomic import atomic_path
-from .errors import FameError
+from ..atomic import atomic_path
+from ..errors import FameError
 
 
 @dataclass
@@ -84,7 +84,7 @@ def sample_points(shape, count=2048, min_per_part=16, seed=0) -> PointCloud:
 
     Parameters
     ----------
-    shape : fame.shape.Shape
+    shape : fame.geometry.shape.Shape
         The shape.
     count : int
         Total points (raised to ``n_parts * min_per_part`` if that is larger).
