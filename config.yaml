@@ -12,7 +12,7 @@ library:
 parents: data/parents
 
 # Real segmented shapes to import (the segment stage). Each entry becomes
-# results/shapes/ID.json; see the README's "Your own shapes".
+# results/shapes/ID.json; see the docs' Shapes page.
 inputs:
   - id: stool_parts
     path: data/examples/stool_parts

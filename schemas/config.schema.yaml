@@ -123,11 +123,11 @@ properties:
       relevance:
         enum: [fisher, ranking]
         default: fisher
-        description: How the relevance weights (Omega) are learned. fisher, a per-term Fisher criterion; ranking, the metric learning of Hu et al. 2016 (a pairwise logistic ranking loss of inside against outside shapes, started from and pulled towards the Fisher weights). The README gives both measured.
+        description: How the relevance weights (Omega) are learned. fisher, a per-term Fisher criterion; ranking, the metric learning of Hu et al. 2016 (a pairwise logistic ranking loss of inside against outside shapes, started from and pulled towards the Fisher weights). The docs' Functionality models page gives both measured.
       space:
         enum: [box, region]
         default: box
-        description: How a model places its functional spaces on a shape. box, the median of the training shapes' agent boxes at the located patch's centre; region, a closed region shaped by the located patch (the convex hull of its heavy points, extruded along the agent's direction as far as it reaches). The README gives both measured.
+        description: How a model places its functional spaces on a shape. box, the median of the training shapes' agent boxes at the located patch's centre; region, a closed region shaped by the located patch (the convex hull of its heavy points, extruded along the agent's direction as far as it reaches). The docs' Functionality models page gives both measured.
       real:
         type: object
         default: {}
@@ -291,7 +291,7 @@ properties:
         description: >-
           Also exchange every allowed part group for the null group of the partner, that is
           delete it (Algorithm 1's null groups on both sides). Off by default: every evolution
-          figure of the README was made without deletions.
+          figure of the docs was made without deletions.
       keep:
         type: integer
         minimum: 2
@@ -306,7 +306,7 @@ properties:
           default (every connected, stable subset; shapes of more than 12 units, which it
           refuses, are scored by the exact search, which finds the same s_p and s_m): the
           reverse beam (w = 2) is about twice as fast but finds an s_p within 0.02 of the
-          combinatorial's on only 81% of the default run's offspring (README, "Evolution",
+          combinatorial's on only 81% of the default run's offspring (the docs' Evolution page,
           fame bench evolved-searches).
       width:
         type: integer

@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from fame import lfd
+from fame.views import lfd
 from fame.errors import FameError
 from fame.library import generate
 from fame.geometry.shape import Shape

@@ -7,7 +7,7 @@ import pytest
 from PIL import Image
 from shapes import simple_chair, simple_table
 
-from fame import render
+from fame.views import render
 from fame.errors import FameError
 from fame.evolution import lineage
 

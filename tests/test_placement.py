@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from shapes import simple_chair, simple_table
 
-from fame.evolution import placement as pl
+from fame.geometry import placement as pl
 from fame.geometry.compose import exchange, insert
 from fame.geometry.contacts import relation_graph
 from fame.geometry.preprocess import PreprocessParams, contacts

@@ -216,7 +216,7 @@ def test_the_workflows_default_cap_is_the_cross_validated_one():
 
 def test_the_recognition_route_is_chosen_inside_each_fold_and_names_every_scored_model(
         trained, fake_real, monkeypatch):
-    from fame import lfd
+    from fame.views import lfd
     from fame.functionality import realcv, recognition, stacking
 
     bank = ([lfd.descriptor(shape) for shape, _, _ in trained["items"]],

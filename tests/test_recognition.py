@@ -186,7 +186,7 @@ def test_fame_import_with_models_predicts_the_category(trained, tmp_path, capsys
 
 
 def test_with_a_descriptor_bank_the_route_names_the_category_and_says_why(trained, tmp_path):
-    from fame import lfd
+    from fame.views import lfd
     from fame.functionality.recognition import load_bank, named, save_bank
     from fame.library import generate
 

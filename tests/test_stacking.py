@@ -130,7 +130,7 @@ def test_the_shipped_stacker_reads_and_names_every_category():
 
 
 def test_an_import_named_by_the_learned_route_says_so(trained, tmp_path):
-    from fame import lfd
+    from fame.views import lfd
     from fame.functionality.predict import predict_category
     from fame.functionality.stacking import proportions
     from fame.library import generate

@@ -10,7 +10,7 @@ For every ordered pair of population shapes ``S_A != S_B``:
   parts in their own shape; the others would leave the offspring in pieces), and every labeled ``g_B`` is inserted into ``S_A`` (the
   null group on ``S_A``'s side); with ``deletions``, every such ``g_A`` is
   also exchanged for the null group on ``S_B``'s side, that is deleted (off by
-  default: the evolution figures of the README were made without);
+  default: the evolution figures of the docs were made without);
 * if labels are missing, the groups of ``S_B`` that carry a missing label are
   inserted into ``S_A`` or exchanged for an allowed ``g_A``; if ``S_B`` has none,
   ``S_A`` and ``S_B`` exchange groups as above. Every label still missing after

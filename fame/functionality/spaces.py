@@ -26,7 +26,7 @@ A model places it on a new shape in one of two ways (:data:`SPACE_KINDS`,
 A space is blocked when a larger share of the shape's points than the
 proto-patch's tolerance (learned on the category's own training shapes under
 the same kind, :func:`fame.functionality.train.space_tolerances`) lies in
-it. ``box`` is the default: the region measured no better (see the README,
+it. ``box`` is the default: the region measured no better (see the docs' Functionality models page,
 *Functional spaces*, and :func:`fame.functionality.evaluation.spaces`).
 """
 

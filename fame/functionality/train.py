@@ -146,7 +146,7 @@ def ranking_weights(terms, inside, start=None, prior=RANK_PRIOR, steps=RANK_STEP
 #: How Ω is learned: ``"fisher"`` (:func:`_fisher`, a per-term criterion) or
 #: ``"ranking"`` (:func:`ranking_weights`, the metric learning of Hu et al.,
 #: started from and pulled towards the Fisher weights). The default is the one
-#: that measured better on validation shapes (library seed 3, see the README).
+#: that measured better on validation shapes (library seed 3, see the docs' Functionality models page).
 RELEVANCE = "fisher"
 RELEVANCE_METHODS = ("fisher", "ranking")
 #: How the functional spaces are placed on a shape (``models.space``; see

@@ -7,244 +7,10 @@ with one line ``fame: error: FILE [FIELD]: what is wrong`` and exit status 1.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-from pathlib import Path
 
-from .errors import FameError
-
-
-def cmd_library(args):
-    from .library import build_library
-
-    paths = build_library(args.category, args.count, args.seed, args.output)
-    print(f"wrote {len(paths)} {args.category} shapes to {args.output}", file=sys.stderr)
-
-
-def cmd_render(args):
-    from .views.render import render_shape
-    from .geometry.shape import load_shape
-
-    render_shape(load_shape(args.shape), args.output, size=args.size)
-
-
-def cmd_sheet(args):
-    from .views.render import sheet_from_paths, shape_files
-    from .geometry.shape import load_shape
-
-    if args.scores is None:
-        files = sheet_from_paths(args.paths, args.output, per_folder=args.per_folder,
-                                 columns=args.columns, tile=args.tile, title=args.title)
-        print(f"drew {len(files)} shapes into {args.output}", file=sys.stderr)
-        return
-    from .views.gallery import ranked_artefact, read_scores, render_gallery
-
-    shapes = [load_shape(f) for p in args.paths for f in shape_files(p, limit=args.per_folder)]
-    ranked = ranked_artefact(shapes, read_scores(args.scores, [s.id for s in shapes]),
-                             args.rank_by)
-    ids = render_gallery(shapes, ranked, args.output, args.title, args.columns, args.tile,
-                         args.limit)
-    print(f"drew {len(ids)} shapes, ranked by {args.rank_by}, into {args.output}",
-          file=sys.stderr)
-
-
-def _shape_paths(paths) -> list:
-    """Part-graph files of folders and/or files."""
-    from .views.render import shape_files
-
-    return [f for p in paths for f in shape_files(p)]
-
-
-def cmd_lfd(args):
-    from .views import lfd
-    from .geometry.shape import load_shape
-
-    shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
-    distance = lfd.pairwise([lfd.descriptor(s) for s in shapes])
-    print(json.dumps({"ids": [s.id for s in shapes],
-                      "distance": [[round(float(x), 5) for x in row] for row in distance]},
-                     indent=None if args.json else 1))
-
-
-def cmd_diverse(args):
-    from .views import lfd
-    from .atomic import write_json
-    from .views.diversity import diverse_artefact
-    from .geometry.shape import load_shape
-
-    shapes = [load_shape(f) for f in _shape_paths(args.shapes)]
-    data = diverse_artefact([s.id for s in shapes],
-                            lfd.pairwise([lfd.descriptor(s) for s in shapes]), args.fraction,
-                            args.seed)
-    if args.output:
-        write_json(args.output, data)
-    print(json.dumps({k: data[k] for k in ("ids", "kept", "gaps")},
-                     indent=None if args.json else 1))
-
-
-def cmd_import(args):
-    from .importer import import_tree
-
-    models = bank = stacker = None
-    if args.models is not None:
-        from .functionality.predict import categorise
-        from .functionality.recognition import load_bank
-        from .functionality.scoring import load_models
-        from .functionality.stacking import models_stacker
-
-        models = load_models(args.models)  # before any import: a bad folder writes nothing
-        if (Path(args.models) / "recognition.bank").is_file():
-            bank = load_bank(Path(args.models) / "recognition.bank")
-            stacker = models_stacker(args.models)
-    written, errors = import_tree(args.source, args.output, shape_id=args.id,
-                                  category=args.category, labels_file=args.labels,
-                                  up_axis=args.up)
-    for path in written:
-        guess = None if models is None else categorise(path, models, bank, stacker)
-        print(path if guess is None else
-              f"{path} (category predicted: {guess['category']}, margin {guess['margin']})")
-    for err in errors:
-        print(f"fame: error: {err}", file=sys.stderr)
-    print(f"imported {len(written)}, failed {len(errors)}", file=sys.stderr)
-    if errors:
-        sys.exit(1)
-
-
-def cmd_preprocess(args):
-    from .atomic import write_json
-    from .geometry.preprocess import PreprocessParams, preprocess_shape
-    from .geometry.sampling import save_points
-    from .geometry.shape import load_shape
-
-    shape = load_shape(args.shape)
-    params = PreprocessParams(points=args.points, seed=args.seed)
-    cloud, contacts, groups = preprocess_shape(shape, params)
-    out = Path(args.output)
-    stem = Path(args.shape).stem
-    save_points(cloud, out / f"{stem}.points.ply")
-    write_json(out / f"{stem}.contacts.json", contacts)
-    write_json(out / f"{stem}.groups.json", groups)
-    print(json.dumps({"id": shape.id, "points": len(cloud), "contact_pairs": len(contacts["pairs"]),
-                      "connected": contacts["graph"]["connected"], "groups": len(groups["groups"])}))
-
-
-def cmd_inspect(args):
-    from .geometry.shape import load_shape
-
-    shape = load_shape(args.shape)
-    lo, hi = shape.vertices.min(0), shape.vertices.max(0)
-    print(json.dumps({"id": shape.id, "categories": shape.categories,
-                      "parts": [p.to_json() for p in shape.parts],
-                      "faces": int(len(shape.faces)), "bounds": [lo.tolist(), hi.tolist()]},
-                     indent=1))
-
-
-def _shape_properties(path):
-    """A shape and the properties of its default analysis points."""
-    from .functionality.properties import ShapeProperties
-    from .geometry.shape import load_shape
-
-    shape = load_shape(path)
-    return shape, ShapeProperties.of_shape(shape)
-
-
-def _parse_parts(text, shape):
-    """Part ids from ``0,3,4``, checked against the shape."""
-    try:
-        parts = sorted({int(t) for t in text.split(",") if t.strip()})
-    except ValueError:
-        raise FameError(f"--parts expects comma-separated part ids, got {text!r}") from None
-    unknown = sorted(set(parts) - set(shape.part_ids))
-    if unknown or not parts:
-        raise FameError(f"--parts {text!r}: unknown part ids {unknown}; the shape has "
-                        f"{shape.part_ids}")
-    return parts
-
-
-def cmd_score(args):
-    from .functionality.scoring import load_models, score_shape
-
-    models = load_models(args.models)
-    shape, props = _shape_properties(args.shape)
-    parts = _parse_parts(args.parts, shape) if args.parts else None
-    result = {"id": shape.id, **score_shape(models, props, parts, shape.part_ids)}
-    print(json.dumps(result, indent=None if args.json else 1))
-
-
-def cmd_label(args):
-    from .functionality.scoring import load_models, shape_labels
-
-    models = load_models(args.models)
-    shape, props = _shape_properties(args.shape)
-    if args.predict:  # ignore the shape's own labels
-        for p in shape.parts:
-            p.label = None
-    result = shape_labels(shape, props, models)
-    print(json.dumps(result, indent=None if args.json else 1))
-
-
-def cmd_match(args):
-    from .atomic import write_json
-    from .geometry.contacts import relation_graph
-    from .functionality.matching import match_shape, scores_artefact
-    from .functionality.scoring import load_models
-    from .geometry.preprocess import PreprocessParams, contacts, read_contacts
-    from .schemas import validate
-
-    models = load_models(args.models)
-    shape, props = _shape_properties(args.shape)
-    data = read_contacts(args.contacts) if args.contacts else contacts(shape, PreprocessParams())
-    if args.contacts and set(data["graph"]["nodes"]) != set(shape.part_ids):
-        raise FameError(f"contacts are of parts {sorted(data['graph']['nodes'])}, the shape has "
-                        f"{shape.part_ids}", args.contacts)
-    categories = [c.strip() for c in args.categories.split(",") if c.strip()] \
-        if args.categories else None
-    result, ps = match_shape(shape, props, relation_graph(data), models, args.method,
-                             args.width, args.start_parts, categories)
-    artefact = scores_artefact(ps, result)
-    validate(artefact, "scores")
-    if args.output:
-        write_json(args.output, artefact)
-    print(json.dumps(artefact, indent=None if args.json else 1))
-
-
-def cmd_hybrids(args):
-    import yaml
-
-    from .atomic import atomic_path
-    from .functionality.experiment import multifunctional_recipes
-    from .functionality.scoring import load_models
-    from .geometry.preprocess import PreprocessParams
-    from .geometry.shape import load_shape
-
-    paths = sorted(Path(args.parents).glob("*.json"))
-    if len(paths) < 2:
-        raise FameError("expected at least two parent shapes (ID.json)", args.parents)
-    parents = {p.stem: load_shape(p) for p in paths}
-    recipes = multifunctional_recipes(parents, load_models(args.models), PreprocessParams(),
-                                      args.count, args.seed, (args.min_units, args.max_units),
-                                      log=lambda m: print(m, file=sys.stderr))
-    if len(recipes) < args.count:
-        print(f"found {len(recipes)} of {args.count} multi-functional offspring", file=sys.stderr)
-    header = (f"# Multi-functional crossover offspring of {args.parents} (fame hybrids --seed "
-              f"{args.seed} --count {args.count}):\n# per pair of parents, the first valid offspring "
-              f"of {args.min_units}-{args.max_units} units whose combinatorial search finds\n"
-              f"# both parents' categories at >= 0.9.\n")
-    text = header + yaml.safe_dump({"hybrids": recipes}, sort_keys=False, width=100,
-                                   default_flow_style=None)
-    if args.output:
-        with atomic_path(args.output) as tmp:
-            Path(tmp).write_text(text)
-    print(text, end="")
-
-
-def cmd_bench(args):
-    from . import bench
-
-    result = bench.run(args.what, repeats=args.repeats, count=args.count,
-                       multifunctional=args.multifunctional, results=args.results,
-                       generation=args.generation, real=args.real)
-    print(json.dumps(result, indent=None if args.json else 1))
+from ..errors import FameError
+from . import commands
 
 
 def caps(text: str):
@@ -259,108 +25,6 @@ def caps(text: str):
     return values[0] if len(values) == 1 else values
 
 
-def cmd_eval(args):
-    from . import evaluate
-
-    result = evaluate.run(args.what, args.data, args.models, args.out, count=args.count,
-                          seed=args.seed, fit=args.fit, folds=args.folds,
-                          results=args.results, per_category=args.per_category,
-                          relabel=args.relabel)
-    print(json.dumps(result, indent=None if args.json else 1))
-
-
-def cmd_select(args):
-    from .evolution.selections import check_labels, write_constraints, write_selection
-
-    nxt = args.generation + 1
-    labels = None if args.constraints is None else check_labels(
-        args.constraints, f"--constraints of generation {nxt}")
-    path = write_selection(args.generation, args.ids, args.selections, args.results)
-    print(f"wrote {path}: {len(args.ids)} parents of generation {nxt}")
-    if labels is not None:
-        path = write_constraints(nxt, labels, args.selections)
-        print(f"wrote {path}: generation {nxt} keeps {', '.join(labels) or 'no required label'}")
-
-
-def cmd_compare(args):
-    from .reproducible import compare, identical
-
-    report = compare(args.a, args.b)
-    if args.json:
-        print(json.dumps(report))
-    else:
-        print(f"{report['same']} of {report['files']} JSON and PLY artefacts are the same")
-        for rel in report["differ"]:
-            where = report["where"].get(rel)
-            print(f"differs: {rel}" + (f" (first at {where})" if where else ""))
-        for rel in report["only_a"]:
-            print(f"only in {args.a}: {rel}")
-        for rel in report["only_b"]:
-            print(f"only in {args.b}: {rel}")
-    if not identical(report):
-        sys.exit(1)
-
-
-def cmd_audit(args):
-    from .evolution.audit import summary_line, write_audit
-
-    data = write_audit(args.results, args.out, args.shown,
-                       log=(lambda m: None) if args.json else print)
-    print(json.dumps({k: v for k, v in data.items() if k != "shapes"}) if args.json
-          else summary_line(data))
-
-
-def cmd_studio(args):
-    from .studio.server import create_app, serve
-
-    app = create_app(args.results, args.selections, args.workdir, args.snakefile,
-                     args.configfile, args.cores)
-    if args.screenshots:
-        from .studio.browser import screenshots
-
-        for path in screenshots(app, args.screenshots, args.generation, args.shape):
-            print(f"wrote {path}")
-        return
-    server = serve(app, args.host, args.port)
-    print(f"FAME studio on http://{args.host}:{server.server_port}/ over "
-          f"{app.config['folder'].root} (Ctrl-C stops it)", flush=True)
-    try:
-        server.serve_forever()
-    except KeyboardInterrupt:
-        pass
-    finally:
-        server.server_close()
-        if app.config["runner"].stop():
-            print("stopped the generation that was running", flush=True)
-
-
-def cmd_export_points(args):
-    from .augment.clouds import export
-
-    summary = export(args.shapes, args.category, args.output, args.points, args.seed,
-                     h5=not args.no_h5)
-    print(json.dumps(summary, indent=None if args.json else 1))
-
-
-def cmd_pointnet_train(args):
-    from .augment.pointnet import Settings
-    from .augment.segment import train_files
-
-    settings = Settings.from_dict({k: v for k, v in {
-        "steps": args.steps, "batch": args.batch, "points": args.points, "lr": args.lr,
-        "encoder": args.encoder, "head": args.head}.items() if v is not None})
-    result = train_files(args.train, args.out, settings, args.seed, args.device, args.threads,
-                         log=lambda m: print(m, file=sys.stderr))
-    print(json.dumps(result, indent=None if args.json else 1))
-
-
-def cmd_segment(args):
-    from .augment.segment import segment_file
-
-    result = segment_file(args.model, args.input, args.output, args.device)
-    print(json.dumps(result, indent=None if args.json else 1))
-
-
 def parser() -> argparse.ArgumentParser:
     """The argument parser of the ``fame`` command."""
     p = argparse.ArgumentParser(prog="fame", description=__doc__.splitlines()[0])
@@ -371,13 +35,13 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--count", type=int, default=20)
     s.add_argument("--seed", type=int, default=0)
     s.add_argument("-o", "--output", required=True, help="output folder")
-    s.set_defaults(func=cmd_library)
+    s.set_defaults(func=commands.cmd_library)
 
     s = sub.add_parser("render", help="render one shape to PNG")
     s.add_argument("shape")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--size", type=int, default=800)
-    s.set_defaults(func=cmd_render)
+    s.set_defaults(func=commands.cmd_render)
 
     s = sub.add_parser("sheet", help="contact sheet of the shapes in folders or files")
     s.add_argument("paths", nargs="+", help="folders of shapes and/or ID.json files")
@@ -392,12 +56,12 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--rank-by", default="s_p", choices=["s_p", "s_m"],
                    help="gallery order (with --scores)")
     s.add_argument("--limit", type=int, default=None, help="gallery: only the first N shapes")
-    s.set_defaults(func=cmd_sheet)
+    s.set_defaults(func=commands.cmd_sheet)
 
     s = sub.add_parser("lfd", help="pairwise light-field-descriptor distances of shapes")
     s.add_argument("shapes", nargs="+", help="ID.json files and/or folders of shapes")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_lfd)
+    s.set_defaults(func=commands.cmd_lfd)
 
     s = sub.add_parser("diverse", help="keep the most distinct shapes of a set (farthest point "
                                        "sampling on LFD distances)")
@@ -406,7 +70,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=0, help="seed of the first pick")
     s.add_argument("-o", "--output", default=None, help="also write diverse.json here")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_diverse)
+    s.set_defaults(func=commands.cmd_diverse)
 
     s = sub.add_parser("import", help="import real segmented shapes (a folder of part meshes, "
                                       "a segmented mesh, or a folder of such models)")
@@ -424,25 +88,25 @@ def parser() -> argparse.ArgumentParser:
                         "recognition.bank where it has one (weighed by its learned route, "
                         "recognition.stacker.json, where it has that too), recorded in "
                         "meta.category_prediction")
-    s.set_defaults(func=cmd_import)
+    s.set_defaults(func=commands.cmd_import)
 
     s = sub.add_parser("preprocess", help="points, contacts and part groups of one shape")
     s.add_argument("shape")
     s.add_argument("-o", "--output", required=True)
     s.add_argument("--points", type=int, default=2048)
     s.add_argument("--seed", type=int, default=0)
-    s.set_defaults(func=cmd_preprocess)
+    s.set_defaults(func=commands.cmd_preprocess)
 
     s = sub.add_parser("inspect", help="print a shape's part graph and bounds")
     s.add_argument("shape")
-    s.set_defaults(func=cmd_inspect)
+    s.set_defaults(func=commands.cmd_inspect)
 
     s = sub.add_parser("score", help="category scores of a shape or partial shape")
     s.add_argument("shape")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
     s.add_argument("--parts", default=None, help="score only these parts, e.g. 0,3,4")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_score)
+    s.set_defaults(func=commands.cmd_score)
 
     s = sub.add_parser("label", help="functionality labels of a shape's parts")
     s.add_argument("shape")
@@ -450,7 +114,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--predict", action="store_true",
                    help="predict labels even if the shape carries its own")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_label)
+    s.set_defaults(func=commands.cmd_label)
 
     s = sub.add_parser("match", help="functionality partial matching: s_p, s_m and the best "
                                      "partial shape per category")
@@ -471,7 +135,7 @@ def parser() -> argparse.ArgumentParser:
                    help="the shape's contacts artefact (default: computed)")
     s.add_argument("-o", "--output", default=None, help="also write the scores artefact here")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_match)
+    s.set_defaults(func=commands.cmd_match)
 
     s = sub.add_parser("hybrids", help="recipes of multi-functional crossover offspring for the "
                                        "partial-matching experiment")
@@ -482,7 +146,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--min-units", type=int, default=7)
     s.add_argument("--max-units", type=int, default=10)
     s.add_argument("-o", "--output", default=None, help="write the recipes (YAML) here")
-    s.set_defaults(func=cmd_hybrids)
+    s.set_defaults(func=commands.cmd_hybrids)
 
     s = sub.add_parser("select", help="pick the parents of the next generation: write "
                                       "selections/genN.txt")
@@ -494,7 +158,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--constraints", nargs="*", default=None, metavar="LABEL",
                    help="also write selections/genN+1.constraints.txt: the labels every "
                         "offspring of generation N+1 keeps (none given: unconstrained)")
-    s.set_defaults(func=cmd_select)
+    s.set_defaults(func=commands.cmd_select)
 
     s = sub.add_parser("compare", help="are two runs the same? compare the JSON and PLY "
                                        "artefacts of two results folders byte for byte "
@@ -502,7 +166,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("a", help="a results folder")
     s.add_argument("b", help="another results folder")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_compare)
+    s.set_defaults(func=commands.cmd_compare)
 
     s = sub.add_parser("audit", help="measure the shapes an evolution shows first on their "
                                      "meshes: overlaps, part scales, seat space, clones")
@@ -510,7 +174,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--shown", type=int, default=24, help="how many of evolved/ranked.json")
     s.add_argument("--out", default=None, help="where to write (RESULTS/evolved/audit.json)")
     s.add_argument("--json", action="store_true", help="the summary as one line of JSON")
-    s.set_defaults(func=cmd_audit)
+    s.set_defaults(func=commands.cmd_audit)
 
     s = sub.add_parser("studio", help="steer the evolution from the browser: a local web page "
                                       "over the results folder")
@@ -530,7 +194,7 @@ def parser() -> argparse.ArgumentParser:
                    help="--screenshots: the generation page (default: the last)")
     s.add_argument("--shape", default=None,
                    help="--screenshots: the shape page (default: its best ranked)")
-    s.set_defaults(func=cmd_studio)
+    s.set_defaults(func=commands.cmd_studio)
 
     s = sub.add_parser("export-points", help="labelled point clouds of shapes (.npz and its "
                                              "HDF5 copy) for part segmentation")
@@ -542,7 +206,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=0, help="shape i is sampled with seed + i")
     s.add_argument("--no-h5", action="store_true", help="write no HDF5 copy")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_export_points)
+    s.set_defaults(func=commands.cmd_export_points)
 
     s = sub.add_parser("pointnet", help="PointNet part segmentation")
     pn = s.add_subparsers(dest="pointnet_command", required=True)
@@ -563,7 +227,7 @@ def parser() -> argparse.ArgumentParser:
     t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when present)")
     t.add_argument("--threads", type=int, default=None, help="CPU threads (default: torch's)")
     t.add_argument("--json", action="store_true", help="one line of JSON")
-    t.set_defaults(func=cmd_pointnet_train)
+    t.set_defaults(func=commands.cmd_pointnet_train)
 
     s = sub.add_parser("segment", help="segment a cloud set with a PointNet model; with labels "
                                        "in the set, its accuracy and per-class IoU")
@@ -573,7 +237,14 @@ def parser() -> argparse.ArgumentParser:
                    help="where the predictions go (default X.segmented.npz beside the input)")
     s.add_argument("--device", default=None, help="cpu or cuda (default: cuda when present)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.set_defaults(func=cmd_segment)
+    s.set_defaults(func=commands.cmd_segment)
+
+    s = sub.add_parser("pipeline", help="draw the workflow's rule graph (snakemake --rulegraph), "
+                       "each rule coloured by its stage")
+    s.add_argument("-o", "--output", required=True, help="PNG to write")
+    s.add_argument("--target", default=None,
+                   help="the workflow target to draw (default the default target; augment ...)")
+    s.set_defaults(func=commands.cmd_pipeline)
 
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd",
@@ -597,7 +268,7 @@ def parser() -> argparse.ArgumentParser:
                    help="training: learn from the real sets prepared in results/real_shapes "
                         "too (models.real), at most 100 a category; score: the models of "
                         "results/models_real")
-    s.set_defaults(func=cmd_bench)
+    s.set_defaults(func=commands.cmd_bench)
 
     s = sub.add_parser("eval", help="evaluations on real data, printing JSON")
     s.add_argument("what", choices=["contacts", "models", "upright", "clones", "real"],
@@ -631,7 +302,7 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--seed", type=int, default=1,
                    help="upright: library seed measured (not 0, which trains the detector)")
     s.add_argument("--json", action="store_true")
-    s.set_defaults(func=cmd_eval)
+    s.set_defaults(func=commands.cmd_eval)
     return p
 
 
@@ -643,7 +314,3 @@ def main(argv=None) -> None:
     except FameError as exc:
         print(f"fame: error: {exc}", file=sys.stderr)
         sys.exit(1)
-
-
-if __name__ == "__main__":
-    main()

@@ -1,0 +1,5 @@
+"""``python -m fame.cli``: the ``fame`` command."""
+
+from . import main
+
+main()
