@@ -41,6 +41,7 @@ nav:
       - Clusters, faults, bad input: clusters.md
   - Reference:
       - Artefacts: artefacts.md
+      - The package: package.md
       - Commands: commands.md
       - Command-line reference: reference/cli.md
       - Configuration reference: reference/configuration.md

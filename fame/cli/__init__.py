@@ -31,25 +31,27 @@ def parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
 
     s = sub.add_parser("library", help="generate procedural shapes of one category")
-    s.add_argument("--category", required=True)
-    s.add_argument("--count", type=int, default=20)
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--category", required=True, help="one of the library's kinds (chair, ...)")
+    s.add_argument("--count", type=int, default=20, help="shapes to generate")
+    s.add_argument("--seed", type=int, default=0,
+                   help="library seed (with the kind and index it fixes each shape)")
     s.add_argument("-o", "--output", required=True, help="output folder")
     s.set_defaults(func=commands.cmd_library)
 
     s = sub.add_parser("render", help="render one shape to PNG")
-    s.add_argument("shape")
-    s.add_argument("-o", "--output", required=True)
-    s.add_argument("--size", type=int, default=800)
+    s.add_argument("shape", help="the shape's ID.json")
+    s.add_argument("-o", "--output", required=True, help="PNG to write")
+    s.add_argument("--size", type=int, default=800, help="picture side in pixels")
     s.set_defaults(func=commands.cmd_render)
 
     s = sub.add_parser("sheet", help="contact sheet of the shapes in folders or files")
     s.add_argument("paths", nargs="+", help="folders of shapes and/or ID.json files")
     s.add_argument("--per-folder", type=int, default=None, help="first N shapes of each folder")
-    s.add_argument("-o", "--output", required=True)
-    s.add_argument("--columns", type=int, default=None)
-    s.add_argument("--tile", type=int, default=300)
-    s.add_argument("--title", default=None)
+    s.add_argument("-o", "--output", required=True, help="PNG to write")
+    s.add_argument("--columns", type=int, default=None,
+                   help="tiles per row (default: a landscape sheet)")
+    s.add_argument("--tile", type=int, default=300, help="tile side in pixels")
+    s.add_argument("--title", default=None, help="title over the sheet")
     s.add_argument("--scores", default=None,
                    help="folder of score artefacts ID.json: draw a gallery, best first, with "
                         "s_p, s_m and the labels of every shape")
@@ -74,10 +76,10 @@ def parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("import", help="import real segmented shapes (a folder of part meshes, "
                                       "a segmented mesh, or a folder of such models)")
-    s.add_argument("source")
-    s.add_argument("-o", "--output", required=True)
-    s.add_argument("--id", default=None)
-    s.add_argument("--category", default=None)
+    s.add_argument("source", help="a model folder, a segmented mesh, or a folder of model folders")
+    s.add_argument("-o", "--output", required=True, help="folder to write ID.json + ID.ply into")
+    s.add_argument("--id", default=None, help="id of the shape (default: the source's name)")
+    s.add_argument("--category", default=None, help="category, overriding the manifest's word")
     s.add_argument("--labels", default=None, help="per-face part label file for a single mesh")
     s.add_argument("--up", default=None, choices=["x", "y", "z", "-x", "-y", "-z", "auto"],
                    help="the source's up axis (default the manifest's, else detected); auto "
@@ -91,25 +93,26 @@ def parser() -> argparse.ArgumentParser:
     s.set_defaults(func=commands.cmd_import)
 
     s = sub.add_parser("preprocess", help="points, contacts and part groups of one shape")
-    s.add_argument("shape")
-    s.add_argument("-o", "--output", required=True)
-    s.add_argument("--points", type=int, default=2048)
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("shape", help="the shape's ID.json")
+    s.add_argument("-o", "--output", required=True,
+                   help="folder for the points, contacts and groups")
+    s.add_argument("--points", type=int, default=2048, help="analysis points")
+    s.add_argument("--seed", type=int, default=0, help="seed of sampling and contact detection")
     s.set_defaults(func=commands.cmd_preprocess)
 
     s = sub.add_parser("inspect", help="print a shape's part graph and bounds")
-    s.add_argument("shape")
+    s.add_argument("shape", help="the shape's ID.json")
     s.set_defaults(func=commands.cmd_inspect)
 
     s = sub.add_parser("score", help="category scores of a shape or partial shape")
-    s.add_argument("shape")
+    s.add_argument("shape", help="the shape's ID.json")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
     s.add_argument("--parts", default=None, help="score only these parts, e.g. 0,3,4")
     s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=commands.cmd_score)
 
     s = sub.add_parser("label", help="functionality labels of a shape's parts")
-    s.add_argument("shape")
+    s.add_argument("shape", help="the shape's ID.json")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
     s.add_argument("--predict", action="store_true",
                    help="predict labels even if the shape carries its own")
@@ -118,7 +121,7 @@ def parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("match", help="functionality partial matching: s_p, s_m and the best "
                                      "partial shape per category")
-    s.add_argument("shape")
+    s.add_argument("shape", help="the shape's ID.json")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
     s.add_argument("--method", default="reverse-beam",
                    choices=["combinatorial", "reverse-beam", "forward-beam", "simplified",
@@ -141,10 +144,10 @@ def parser() -> argparse.ArgumentParser:
                                        "partial-matching experiment")
     s.add_argument("parents", help="folder of parent shapes (ID.json + ID.ply)")
     s.add_argument("--models", required=True, help="folder of CATEGORY.npz models")
-    s.add_argument("--count", type=int, default=5)
+    s.add_argument("--count", type=int, default=5, help="recipes to write")
     s.add_argument("--seed", type=int, default=0, help="order in which crossovers are tried")
-    s.add_argument("--min-units", type=int, default=7)
-    s.add_argument("--max-units", type=int, default=10)
+    s.add_argument("--min-units", type=int, default=7, help="least units of an offspring")
+    s.add_argument("--max-units", type=int, default=10, help="most units of an offspring")
     s.add_argument("-o", "--output", default=None, help="write the recipes (YAML) here")
     s.set_defaults(func=commands.cmd_hybrids)
 
@@ -223,7 +226,7 @@ def parser() -> argparse.ArgumentParser:
                    help="widths of the shared MLP (default 64 128 256; the paper 64 128 1024)")
     t.add_argument("--head", type=int, nargs="+", default=None,
                    help="widths of the per-point head (default 256 128; the paper 512 256 128)")
-    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--seed", type=int, default=0, help="training seed (weights, batches, points)")
     t.add_argument("--device", default=None, help="cpu or cuda (default: cuda when present)")
     t.add_argument("--threads", type=int, default=None, help="CPU threads (default: torch's)")
     t.add_argument("--json", action="store_true", help="one line of JSON")
@@ -253,7 +256,7 @@ def parser() -> argparse.ArgumentParser:
                    help="score and matching read the models of results/models, training the "
                         "library of results/ (run snakemake first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
-    s.add_argument("--repeats", type=int, default=5)
+    s.add_argument("--repeats", type=int, default=5, help="runs; the figures are their medians")
     s.add_argument("--count", type=int, default=30,
                    help="offspring: how many random exchange offspring to search")
     s.add_argument("--multifunctional", action="store_true",
@@ -301,7 +304,7 @@ def parser() -> argparse.ArgumentParser:
                    help="upright: library shapes per kind (default 10 measured, 30 fitted)")
     s.add_argument("--seed", type=int, default=1,
                    help="upright: library seed measured (not 0, which trains the detector)")
-    s.add_argument("--json", action="store_true")
+    s.add_argument("--json", action="store_true", help="one line of JSON")
     s.set_defaults(func=commands.cmd_eval)
     return p
 
