@@ -1,6 +1,7 @@
 """The docs' generated pages and the pipeline picture: drawn from the parser, the schema and
 the workflow, so they say what the code does."""
 
+import argparse
 from pathlib import Path
 
 import networkx as nx
@@ -41,7 +42,10 @@ def test_cli_reference_has_every_command_and_argument():
         for action in command._actions:
             if action.option_strings and action.dest != "help":
                 assert f"`{', '.join(action.option_strings)}`" in page, (name, action.dest)
-    assert "| `--count` |  | `20` |" in page  # fame library's default
+            nested = isinstance(action, argparse._SubParsersAction)
+            if action.dest != "help" and not nested and not action.help:
+                pytest.fail(f"fame {name} {action.dest} has no help for the reference")
+    assert "| `--count` | shapes to generate | `20` |" in page  # fame library's default
 
 
 def test_readme_stays_short_and_its_commands_are_the_setup():
