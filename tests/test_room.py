@@ -14,6 +14,7 @@ from shapes import simple_chair
 from fame.geometry.contacts import relation_graph
 from fame.functionality import matching as M
 from fame.functionality import room as R
+from fame.geometry import units as U
 from fame.functionality.properties import ShapeProperties
 from fame.library import generate
 from fame.library.primitives import box
@@ -180,29 +181,29 @@ def test_the_room_is_at_human_size_in_the_shapes_units():
                                        "size": {"metres_per_unit": 0.01,
                                                 "from": "manifest units"}})
     assert R.rooms(cm)[0]["blocked"]
-    assert R.size_of(cm) == {"metres_per_unit": 0.01, "from": "manifest units"}
+    assert U.size_of(cm) == {"metres_per_unit": 0.01, "from": "manifest units"}
     # without units, the size of its category is assumed, and said
     guessed = Shape(cm.id, ["chair"], cm.parts, cm.vertices, cm.faces, cm.face_part, None,
                     {"normalisation": {"scale": 100.0}})
-    size = R.size_of(guessed)
+    size = U.size_of(guessed)
     diagonal = float(np.linalg.norm(np.ptp(cm.vertices, axis=0)))
     assert size["from"] == "size of a chair"
-    assert np.isclose(size["metres_per_unit"], R.category_sizes()["chair"] / diagonal)
+    assert np.isclose(size["metres_per_unit"], U.category_sizes()["chair"] / diagonal)
     # an import of no category takes its predicted one, else the median category's size
     from fame.functionality.scoring import apply_labels
 
     unknown = Shape(cm.id, [], cm.parts, cm.vertices, cm.faces, cm.face_part, None,
                     {"normalisation": {"scale": 100.0}})
-    assert R.size_of(unknown)["from"] == "size of the median category"
+    assert U.size_of(unknown)["from"] == "size of the median category"
     apply_labels(unknown, {"labels": {str(p.id): p.label for p in cm.parts},
                            "category": "sofa"})
-    assert R.size_of(unknown) == {"metres_per_unit": R.category_sizes()["sofa"] / diagonal,
+    assert U.size_of(unknown) == {"metres_per_unit": U.category_sizes()["sofa"] / diagonal,
                                   "from": "size of a sofa"}
     assert R.rooms(unknown)  # measured, no crash
 
 
 def test_the_category_sizes_are_the_librarys():
-    table = yaml.safe_load(R.SIZES.read_text())
+    table = yaml.safe_load(U.SIZES.read_text())
     for kind, metres in table.items():
         diagonals = [float(np.linalg.norm(np.ptp(generate(kind, 1, i).vertices, axis=0)))
                      for i in range(10)]
