@@ -11,7 +11,7 @@ import yaml
 from fame.cli import parser
 from fame.cli.reference import SCHEMA, cli_markdown, config_markdown
 from fame.errors import FameError
-from fame.views.pipeline import draw_pipeline, layers, rule_graph, rule_stages
+from fame.views.pipeline import draw_pipeline, layers, loop_edges, rule_graph, rule_stages
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -64,11 +64,19 @@ def test_pipeline_is_the_workflows_rule_graph(tmp_path):
     assert "all" not in result["rules"]  # the target only gathers
     assert (tmp_path / "pipeline.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     names, edges = rule_graph()
-    depth = {n: d for d, row in enumerate(layers(names, edges)) for n in row}
+    rows = layers(names, edges)
+    depth = {n: d for d, row in enumerate(rows) for n in row}
     graph = nx.DiGraph(edges)
     up = [(a, b) for a, b in edges if depth[a] >= depth[b]]
-    assert all(nx.has_path(graph, b, a) for a, b in up)  # only the generation loop runs up
-    assert {names[b] for _, b in up} <= {"select"}
+    assert set(up) == loop_edges(names, edges) and up  # only the generations' loop runs up
+    assert all(nx.has_path(graph, b, a) for a, b in up)
+    # Snakemake numbers the rules anew each run: the picture must not depend on it
+    renumber = {n: 100 + k for k, n in enumerate(sorted(names, reverse=True))}
+    inverse = {v: k for k, v in renumber.items()}
+    again = layers({renumber[n]: v for n, v in names.items()},
+                   [(renumber[a], renumber[b]) for a, b in edges])
+    assert [[names[n] for n in row] for row in rows] == \
+        [[names[inverse[m]] for m in row] for row in again]
 
 
 def test_pipeline_of_an_unknown_target_is_one_clear_error(tmp_path):

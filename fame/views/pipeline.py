@@ -56,16 +56,42 @@ def rule_stages(root: Path = ROOT) -> dict:
     return stages
 
 
+def loop_edges(names: dict, edges: list) -> set:
+    """The edges that close a loop (the generations': ``select`` feeds the next
+    ``crossover``), met by a depth-first walk from the sources in name order, so the cut
+    does not depend on Snakemake's node numbers."""
+    children = {n: sorted({b for a, b in edges if a == n}, key=names.get) for n in names}
+    sources = {n for n in names} - {b for _, b in edges}
+    state: dict = {}
+    back = set()
+
+    def visit(n):
+        state[n] = "open"
+        for c in children[n]:
+            if state.get(c) == "open":
+                back.add((n, c))
+            elif c not in state:
+                visit(c)
+        state[n] = "done"
+
+    for n in sorted(sources, key=names.get) + sorted(names, key=names.get):
+        if n not in state:
+            visit(n)
+    return back
+
+
 def layers(names: dict, edges: list) -> list:
-    """Nodes by layer (longest path from a source), each layer ordered to keep edges short
-    (a few barycentre sweeps)."""
-    parents = {n: [a for a, b in edges if b == n] for n in names}
+    """Nodes by layer (the longest path from a source, the loops cut at
+    :func:`loop_edges`), each layer ordered to keep edges short (a few barycentre sweeps).
+    The same graph under other node numbers gives the same layers."""
+    cut = loop_edges(names, edges)
+    parents = {n: sorted((a for a, b in edges if b == n and (a, b) not in cut), key=names.get)
+               for n in names}
     depth: dict = {}
 
-    def level(n, seen=()):
+    def level(n):
         if n not in depth:
-            depth[n] = 1 + max((level(p, seen + (n,)) for p in parents[n] if p not in seen),
-                               default=-1)
+            depth[n] = 1 + max((level(p) for p in parents[n]), default=-1)
         return depth[n]
 
     for n in names:
