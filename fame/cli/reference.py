@@ -12,9 +12,10 @@ import argparse
 import json
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-SCHEMA = ROOT / "schemas" / "config.schema.yaml"
-CONFIG = ROOT / "config.yaml"
+from ..schemas import SCHEMA_DIR
+
+SCHEMA = SCHEMA_DIR / "config.schema.yaml"
+CONFIG = SCHEMA_DIR.parent / "config.yaml"
 
 
 def _cell(text) -> str:
@@ -52,6 +53,20 @@ def _argument_rows(parser: argparse.ArgumentParser) -> list:
     return rows
 
 
+def _command_section(command: str, help_text: str, sub, heading: str) -> list:
+    """One command's section: its help, usage and arguments, then its own sub-commands'."""
+    usage = " ".join(sub.format_usage().split())
+    usage = usage[len("usage: "):] if usage.startswith("usage: ") else usage
+    lines = [f"{heading} `{command}`", "", _cell(help_text) + ("." if help_text else ""), "",
+             "```text", usage, "```", ""]
+    rows = _argument_rows(sub)
+    if rows:
+        lines += ["| argument | meaning | default |", "| --- | --- | --- |", *rows, ""]
+    for inner, inner_help, inner_parser in _subcommands(sub):
+        lines += _command_section(f"{command} {inner}", inner_help, inner_parser, heading + "#")
+    return lines
+
+
 def cli_markdown(parser: argparse.ArgumentParser | None = None) -> str:
     """The CLI reference page: one section a sub-command, its usage and its arguments.
 
@@ -74,22 +89,7 @@ def cli_markdown(parser: argparse.ArgumentParser | None = None) -> str:
              "(`fame COMMAND --help` prints the same). Bad input ends with one line "
              "`fame: error: FILE [FIELD]: what is wrong` and exit status 1.", ""]
     for name, help_text, sub in _subcommands(parser):
-        usage = " ".join(sub.format_usage().split())
-        usage = usage[len("usage: "):] if usage.startswith("usage: ") else usage
-        lines += [f"## `fame {name}`", "", _cell(help_text) + ("." if help_text else ""), "",
-                  "```text", usage, "```", ""]
-        rows = _argument_rows(sub)
-        if rows:
-            lines += ["| argument | meaning | default |", "| --- | --- | --- |", *rows, ""]
-        nested = list(_subcommands(sub))
-        for inner, inner_help, inner_parser in nested:
-            inner_usage = " ".join(inner_parser.format_usage().split())[len("usage: "):]
-            lines += [f"### `fame {name} {inner}`", "", _cell(inner_help), "", "```text",
-                      inner_usage, "```", ""]
-            inner_rows = _argument_rows(inner_parser)
-            if inner_rows:
-                lines += ["| argument | meaning | default |", "| --- | --- | --- |",
-                          *inner_rows, ""]
+        lines += _command_section(f"fame {name}", help_text, sub, "##")
     return "\n".join(lines)
 
 

@@ -50,7 +50,7 @@ def rule_stages(root: Path = ROOT) -> dict:
     """Rule name -> its stage (:data:`STAGES`), from where the rule is written."""
     stages = {}
     for path in [root / "Snakefile", *sorted((root / "rules").glob("*.smk"))]:
-        stage = STAGES.get(path.stem if path.suffix else path.name, "targets")
+        stage = STAGES.get(path.stem, "targets")
         for name in re.findall(r"^(?:checkpoint|rule) (\w+):", path.read_text(), re.M):
             stages[name] = stage
     return stages
