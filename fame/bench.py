@@ -85,8 +85,8 @@ def bench_preprocess(repeats: int = 5) -> dict:
 def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = False,
         results: str = "results", generation: int | None = None, real: bool = False) -> dict:
     """Run the benchmark ``what`` (``count``, ``multifunctional``: of the ``offspring`` one;
-    ``results``, ``generation``: of the ``studio`` one; ``real``: of the ``training`` and
-    ``score`` ones, with real training shapes)."""
+    ``results``: of the ``studio`` and ``export`` ones; ``generation``: of the ``studio`` one;
+    ``real``: of the ``training`` and ``score`` ones, with real training shapes)."""
     if what == "studio":
         from .studio.browser import bench_studio
 
@@ -107,8 +107,55 @@ def run(what: str, repeats: int = 5, count: int = 30, multifunctional: bool = Fa
         return bench_score(repeats, "results/models_real" if real else "results/models")
     if what == "segment":
         return bench_segment(repeats)
+    if what == "export":
+        return bench_export(results, repeats)
     return {"preprocess": bench_preprocess, "score": bench_score,
             "matching": bench_matching, "lfd": bench_lfd}[what](repeats)
+
+
+def bench_export(results: str = "results", repeats: int = 5, shown: int = 24) -> dict:
+    """Seconds to export the first ``shown`` shapes of ``RESULTS/evolved/ranked.json`` (the
+    evolved gallery's) to GLB, into a temporary folder: reading each shape and writing it.
+
+    Returns
+    -------
+    dict
+        ``total_s`` (the median of ``repeats`` runs, after a warm-up), ``per_shape_s``,
+        ``shapes``, ``parts``, ``faces`` and ``bytes`` (of one run's GLBs).
+
+    Raises
+    ------
+    FameError
+        Where the results hold no evolved union, or a ranked shape is missing.
+    """
+    from .errors import FameError
+    from .evolution.offspring import paths
+    from .geometry.export import export_shape
+    from .geometry.shape import load_shape
+    from .schemas import read_json
+
+    ranked = Path(results) / "evolved" / "ranked.json"
+    if not ranked.is_file():
+        raise FameError("no evolved union here: run the workflow first", ranked)
+    entries = read_json(ranked, "ranked")["shapes"][:shown]
+    sources = [paths(Path(results) / f"gen{e['generation']}", e["id"])["shape"] for e in entries]
+    missing = [p for p in sources if not p.is_file()]
+    if missing:
+        raise FameError(f"{missing[0].stem} is ranked but its shape is missing", ranked)
+    figures = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        def export_all():
+            parts = faces = size = 0
+            for source in sources:
+                shape = load_shape(source)
+                (target,) = export_shape(shape, Path(tmp) / f"{shape.id}.glb", source)
+                parts, faces = parts + len(shape.parts), faces + len(shape.faces)
+                size += target.stat().st_size
+            figures.update(parts=parts, faces=faces, bytes=size)
+
+        total = median_seconds(export_all, repeats)
+    return {"total_s": total, "per_shape_s": round(total / max(len(sources), 1), 4),
+            "shapes": len(sources), **figures, "results": str(results), "repeats": repeats}
 
 
 def _train_one(job):

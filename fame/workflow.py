@@ -49,3 +49,16 @@ def preprocess_params(smk):
     from .geometry.preprocess import PreprocessParams
 
     return PreprocessParams.from_config(smk.config.get("preprocess"), smk.config.get("seed", 0))
+
+
+def lock_holder(workdir=".") -> str | None:
+    """Why the workflow in ``workdir`` is busy: a sentence naming Snakemake's lock while a run
+    holds it (``.snakemake/locks/``), else ``None``. Saves of picks and restores of replaced
+    plans are refused then, so that a run breeds from what was saved when it was asked for."""
+    from pathlib import Path
+
+    locks = Path(workdir) / ".snakemake" / "locks"
+    if locks.is_dir() and any(locks.iterdir()):
+        return ("a Snakemake run holds the workflow's lock (.snakemake/locks/); wait for it to "
+                "end (or, if no run is going, remove a stale lock with snakemake --unlock)")
+    return None

@@ -127,15 +127,16 @@ def gallery_targets():
 
 # ------------------------------------------------------------------ evolution
 from fame.evolution.population import resolve_parents, source_files
-from fame.evolution.selections import check_selections, constraints_path, read_constraints
-from fame.evolution.settings import constraints_schedule, evolution_checks
+from fame.evolution.selections import (check_selections, constraints_path, pick_text,
+                                        read_constraints)
+from fame.evolution.settings import constraints_schedule, evolution_checks, logs_name
 
 EVOLUTION = config["evolution"]
 GENERATION_NUMBERS = list(range(1, EVOLUTION["generations"] + 1))
 # Where the generations go (results/genN by default; a scenario keeps its own folder), and
 # the folder of their logs and benchmarks under logs/ and benchmarks/.
 EVO = EVOLUTION["results"].rstrip("/")
-EVO_LOGS = "evolution" if EVO == "results" else f"evolution_{Path(EVO).name}"
+EVO_LOGS = logs_name(EVO)
 # The models that score offspring: the workflow's own, or a folder trained elsewhere.
 EVOLUTION_MODELS = expand("{folder}/{category}.npz", folder=EVOLUTION["models"].rstrip("/"),
                           category=MODEL_CATEGORIES)
@@ -162,24 +163,43 @@ def evolution_parent_inputs(pid):
     return source_files(GEN0[pid])
 
 
+# The user's picks as they are when the run is asked for (read once, as the Snakefile is
+# parsed): the run breeds from these, whatever is saved while it goes on.
+PICK_TEXTS = {path.name: pick_text(path)
+              for path in sorted(Path(EVOLUTION["selections"]).glob("gen*.txt"))}
+
+
 def selection_file(gen):
-    """The user's selections/genN.txt if it exists (a source file, never written here)."""
+    """The user's selections/genN.txt if it existed when the run was asked for (a source file,
+    never written here)."""
     path = Path(EVOLUTION["selections"]) / f"gen{gen}.txt"
-    return str(path) if path.exists() else []
+    return str(path) if path.exists() and path.name in PICK_TEXTS else []
+
+
+def selection_text(gen):
+    """The content of selections/genN.txt when the run was asked for (None without one)."""
+    return PICK_TEXTS.get(f"gen{gen}.txt")
+
+
+# The user's constraints files, likewise read once when the run is asked for.
+SAVED_CONSTRAINTS = {path.name: read_constraints(path)
+                     for path in sorted(Path(EVOLUTION["selections"]).glob("gen*.constraints.txt"))}
 
 
 def constraints_file(gen):
-    """The user's selections/genN.constraints.txt if it exists (a source file, never written
-    here)."""
+    """The user's selections/genN.constraints.txt if it existed when the run was asked for (a
+    source file, never written here)."""
     path = constraints_path(EVOLUTION["selections"], gen)
-    return str(path) if path.exists() else []
+    return str(path) if path.exists() and path.name in SAVED_CONSTRAINTS else []
 
 
 def constraints_for(gen):
-    """L_user of generation ``gen``: its constraints file, else the config's schedule (whose
-    last list repeats beyond the configured generations)."""
-    path = constraints_file(gen)
-    return read_constraints(path) if path else CONSTRAINTS[min(gen, len(CONSTRAINTS)) - 1]
+    """L_user of generation ``gen``: its constraints file as it was when the run was asked for,
+    else the config's schedule (whose last list repeats beyond the configured generations)."""
+    name = constraints_path(EVOLUTION["selections"], gen).name
+    if name in SAVED_CONSTRAINTS:
+        return SAVED_CONSTRAINTS[name]
+    return CONSTRAINTS[min(gen, len(CONSTRAINTS)) - 1]
 
 
 def evolution_search():
@@ -197,13 +217,14 @@ def generation_shards(wc):
 
 
 def evolution_targets():
-    """Every generation's artefacts and the evolved union."""
+    """Every generation's artefacts, the evolved union and its audit."""
     gens = expand(f"{EVO}/gen{{gen}}/{{name}}", gen=GENERATION_NUMBERS,
                   name=["candidates.json", "ranked.json", "selected.json", "gallery.png",
                         "thumbs"])
     gens.append(f"{EVO}/gen0/thumbs")
     union = expand(f"{EVO}/evolved/{{name}}",
-                   name=["ranked.json", "stats.json", "gallery.png", "lineage.png"])
+                   name=["ranked.json", "stats.json", "gallery.png", "lineage.png",
+                         "audit.json"])
     return [*gens, *union]
 
 

@@ -6,7 +6,7 @@
 # set of artefacts per offspring (offspring/, rejected/, scores/, lfd/, records/); then
 # candidates.json, diverse.json, ranked.json, selected.json (the user's selections/genN.txt or
 # the best ranked), gallery.png and thumbs/ (one picture per valid offspring, for the studio).
-# results/evolved/ holds the union of all generations.
+# results/evolved/ holds the union of all generations and its audit (audit.json).
 
 
 rule evolution_parent:
@@ -45,6 +45,7 @@ rule evolution_start:
         f"{EVO}/gen0/selected.json",
     params:
         ids=sorted(GEN0),
+        picks=lambda wc: selection_text(0),
     localrule: True
     log:
         f"logs/{EVO_LOGS}/gen0/selected.log",
@@ -139,6 +140,7 @@ rule select:
         f"{EVO}/gen{{gen}}/selected.json",
     params:
         keep=EVOLUTION["keep"],
+        picks=lambda wc: selection_text(int(wc.gen)),
     localrule: True
     log:
         f"logs/{EVO_LOGS}/gen{{gen}}/selected.log",
@@ -216,3 +218,29 @@ rule evolved:
         "../envs/fame.yaml"
     script:
         "../scripts/evolved.py"
+
+
+rule audit:
+    # fame audit, made by every run: the shapes the evolved gallery shows first, measured on
+    # their meshes (the generations' candidates.json stand for their offspring's files, which
+    # the audit reads with their parents' and gen0's originals).
+    input:
+        ranked=f"{EVO}/evolved/ranked.json",
+        start=f"{EVO}/gen0/selected.json",
+        candidates=expand(f"{EVO}/gen{{gen}}/candidates.json", gen=GENERATION_NUMBERS),
+    output:
+        f"{EVO}/evolved/audit.json",
+    params:
+        results=EVO,
+        shown=EVOLUTION["shown"],
+    resources:
+        mem_mb=1500,
+        runtime=20,
+    log:
+        f"logs/{EVO_LOGS}/audit.log",
+    benchmark:
+        f"benchmarks/{EVO_LOGS}/audit.tsv"
+    conda:
+        "../envs/fame.yaml"
+    script:
+        "../scripts/audit.py"

@@ -6,7 +6,8 @@ from fame.workflow import run
 def job(smk, log):
     from fame.evolution import stages
 
-    stages.start(smk.params.ids, smk.input.shapes, smk.input.selection, smk.output[0], log)
+    stages.start(smk.params.ids, smk.input.shapes, smk.input.selection, smk.output[0], log,
+                 smk.params.picks)
 
 
 run(snakemake, job)  # noqa: F821

@@ -7,7 +7,7 @@ def job(smk, log):
     from fame.evolution import stages
 
     stages.selected(smk.input.ranked, smk.input.candidates, smk.input.selection,
-                    smk.params.keep, smk.output[0], log)
+                    smk.params.keep, smk.output[0], log, smk.params.picks)
 
 
 run(snakemake, job)  # noqa: F821

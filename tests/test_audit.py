@@ -85,3 +85,51 @@ def test_the_evolved_union_leaves_out_clones_of_a_parent_and_of_a_better_shape()
     kept, clones = distinct(ranked, nodes, shapes.get)
     assert [e["id"] for e in kept] == ["b"] and "rank" not in kept[0]
     assert clones["a"]["clone_of"] == "p" and clones["c"]["clone_of"] == "b"
+
+
+def test_the_nearest_shape_is_the_one_measuring_every_other_gives():
+    from fame.evolution.clones import beyond, chamfer, dense_points, diagonal, nearest
+
+    table = [([0, 0, 0], [1, 1, 0.1]), ([0, 0, 0], [0.1, 1, 1])]
+    shapes = {
+        "a": shape_of("a", table),
+        "b": shape_of("b", [table[0], ([0, 0, 0], [0.1, 1, 1.02])]),  # a, a little taller
+        "c": shape_of("c", [table[0], ([0.9, 0, 0], [1, 1, 1])]),
+        "d": shape_of("d", [([0, 0, 0], [2, 0.5, 0.1]), ([1.9, 0, 0], [2, 0.5, 0.6])]),
+        "e": shape_of("e", [([3, 3, 0], [4, 4, 0.1]), ([3, 3, 0], [3.1, 4, 1])]),  # far away
+    }
+    points = {k: dense_points(s) for k, s in shapes.items()}
+    for k, pts in points.items():
+        others = {o: p for o, p in points.items() if o != k}
+        diag = diagonal(pts)
+        every = min((chamfer(pts, p, diag), o) for o, p in others.items())
+        assert nearest(pts, others) == (every[1], every[0])  # the same id, the same distance
+        for o, p in others.items():  # the quick look never puts a pair past its own distance
+            assert not beyond(pts, p, diag, chamfer(pts, p, diag))
+    diag = diagonal(points["a"])
+    assert beyond(points["a"], points["e"], diag, chamfer(points["a"], points["b"], diag))
+    assert nearest(points["a"], {}) == (None, float("inf"))
+
+
+def test_a_studio_run_asks_for_the_union_and_its_audit_with_its_generation(tmp_path):
+    import yaml
+
+    from fame.studio.runner import Runner, configured_generations
+
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump({"evolution": {"generations": 2}}))
+    (tmp_path / "more.yaml").write_text(yaml.safe_dump({"evolution": {"generations": 3}}))
+    assert configured_generations(tmp_path) == 2
+    assert configured_generations(tmp_path, "more.yaml") == 3  # over config.yaml, as Snakemake
+    (tmp_path / "other.yaml").write_text(yaml.safe_dump({"seed": 1}))
+    assert configured_generations(tmp_path, "other.yaml") == 2
+    assert configured_generations(tmp_path / "elsewhere") == 3  # the schema's default
+    runner = Runner(tmp_path, "results", tmp_path / "studio")
+    within, beyond = runner.command(2), runner.command(3)
+    for cmd, gen in ((within, 2), (beyond, 3)):
+        assert {f"results/gen{gen}/ranked.json", "results/evolved/ranked.json",
+                "results/evolved/gallery.png", "results/evolved/audit.json"} <= set(cmd)
+    assert "--config" not in within  # the config's union: generations 1 and 2
+    assert beyond[beyond.index("--config") + 1] == "evolution={generations: 3}"
+    with_file = Runner(tmp_path, "results", tmp_path / "studio", configfile="more.yaml")
+    assert "--config" not in with_file.command(3)
+    assert with_file.command(3)[-2:] == ["--configfile", "more.yaml"]  # last, as before

@@ -337,6 +337,44 @@ def test_reason_kinds():
     assert reason_kind("something else") == "other"
 
 
+def test_a_reason_naming_a_shape_not_kept_follows_the_chain_to_one_kept():
+    from fame.evolution.generation import name_kept_twins, reason_kind
+
+    far = ": its surface lies 0.80% of its box diagonal from a candidate's composed before it"
+    cands = [
+        {"id": "a", "status": "ranked", "reason": None},
+        {"id": "b", "status": "not_diverse", "clone_of": "a",
+         "reason": "clone of a, which ranks higher: their surfaces lie 0.5% apart"},
+        {"id": "c", "status": "dropped", "reason": "clone of b" + far},  # b is a clone of a
+        {"id": "d", "status": "dropped", "reason": "duplicate of c (same parts)"},  # c of b of a
+        {"id": "e", "status": "dropped", "reason": "unstable: the centre of mass"},
+        {"id": "f", "status": "dropped", "reason": "clone of e" + far},  # e was never kept
+        {"id": "g", "status": "dropped", "reason": "clone of chair_0000" + far},  # a parent
+        {"id": "h", "status": "not_diverse", "reason": None},  # left out by diversity alone
+        {"id": "i", "status": "dropped", "reason": "clone of h" + far},
+        {"id": "j", "status": "not_diverse", "clone_of": "h", "reason": "clone of h, which..."},
+        {"id": "k", "status": "dropped", "reason": "clone of j" + far},
+        {"id": "l", "status": "dropped", "reason": "room blocked: a board over the seat"},
+        {"id": "m", "status": "dropped", "reason": "duplicate of l (same parts)"},
+    ]
+    before = {c["id"]: c["reason"] for c in cands}
+    name_kept_twins(cands)
+    after = {c["id"]: c["reason"] for c in cands}
+    assert after["c"] == before["c"] + ("; b was not kept either (it repeats a), so this one "
+                                        "repeats a, which is ranked")
+    assert after["d"] == before["d"] + ("; c was not kept either (it repeats b, b repeats a), "
+                                        "so this one repeats a, which is ranked")
+    assert after["f"] == before["f"] + ("; e was not kept either (it was dropped: unstable), so "
+                                        "no shape this one repeats was kept")
+    assert after["k"].endswith("; j was not kept either (it repeats h), so this one repeats h, "
+                               "a valid offspring the diversity selection left out")
+    assert after["m"].endswith("(it was dropped: room blocked), so no shape this one repeats "
+                               "was kept")
+    for same in "abeghijl":  # kept, set aside as a clone of a kept shape, or naming one kept
+        assert after[same] == before[same]
+    assert [reason_kind(after[k]) for k in "cdf"] == ["clone", "duplicate", "clone"]
+
+
 def test_an_offspring_lying_on_the_floor_is_too_low(population):
     from fame.evolution.offspring import LOW_SHARE, too_low
     from fame.geometry.shape import Shape

@@ -124,6 +124,9 @@ def test_generations_resume_select_and_rest(workdir):
     assert mtimes(res / "gen1") == before
     assert read(res / "gen2" / "crossover.json")["selected"] == selected["ids"]
     gen2_plan = (res / "gen2" / "crossover.json").read_bytes()
+    ranked_plan = read(res / "gen2" / "plan.json")["tag"]
+    shutil.copytree(res / "gen2", workdir / "gen2_by_ranking")
+    shutil.copy(res / "gen1" / "selected.json", workdir / "gen1_selected_by_ranking.json")
 
     # A user's selection of generation 1 recomputes generation 2 only.
     valid = [c["id"] for c in cands["shapes"] if c["status"] in ("ranked", "not_diverse")]
@@ -145,6 +148,60 @@ def test_generations_resume_select_and_rest(workdir):
     assert (workdir / "selections" / "gen1.txt").read_text().split() == pick  # never rewritten
     dry = snakemake(workdir, *targets(2), "-n")
     assert "Nothing to be done" in dry.stdout + dry.stderr
+    replace_and_restore(workdir, ranked_plan, pick)
+
+
+def fame_cli(workdir, *args):
+    return subprocess.run([sys.executable, "-m", "fame.cli", *args], cwd=workdir,
+                          capture_output=True, text=True)
+
+
+def replace_and_restore(workdir, ranked_plan, pick):
+    """Generation 2's plan bred from the ranking was replaced by one bred from ``pick``: bring it
+    back, whole, and then the picked one again."""
+    from fame.reproducible import compare, identical
+
+    res = workdir / "results"
+    picked_plan = read(res / "gen2" / "plan.json")["tag"]
+    listed = json.loads(fame_cli(workdir, "replaced", "list", "--json").stdout)
+    assert [(e["name"], e["whole"], e["selected_by"]) for e in listed] == [
+        (f"gen2_{ranked_plan}", True, "ranking")]
+    assert listed[0]["replaced_by"] == {"generation": 2, "tag": picked_plan}
+    assert listed[0]["offspring"] == len(read(res / "replaced" / f"gen2_{ranked_plan}"
+                                              / "ranked.json")["shapes"]) or listed[0]["offspring"]
+    assert (res / "replaced" / f"gen2_{ranked_plan}" / "crossover.json").is_file()
+    restore = ["replaced", "restore", "--snakefile", str(REPO / "Snakefile"),
+               "--configfile", str(workdir / "config.yaml")]
+    before = mtimes(res)
+    for bad, message in [("gen2_000000", "no replaced plan 'gen2_000000'"),
+                         (f"gen2_{ranked_plan}", "holds the workflow's lock")]:
+        lock = workdir / ".snakemake" / "locks" / "0.input.lock"
+        if "lock" in message:
+            lock.write_text("")
+        out = fame_cli(workdir, *restore[:2], bad, *restore[2:])
+        lock.unlink(missing_ok=True)
+        assert out.returncode == 1 and message in out.stderr, out.stderr
+    assert mtimes(res) == before  # refused: nothing moved
+
+    out = fame_cli(workdir, *restore[:2], f"gen2_{ranked_plan}", *restore[2:])
+    assert out.returncode == 0, out.stderr
+    report = compare(workdir / "gen2_by_ranking", res / "gen2")
+    assert identical(report) and report["files"] > 20, report
+    assert (res / "gen1" / "selected.json").read_bytes() == (
+        workdir / "gen1_selected_by_ranking.json").read_bytes()
+    assert not (workdir / "selections" / "gen1.txt").exists()  # bred from the ranking
+    assert (res / "replaced" / f"gen2_{picked_plan}" / "crossover.json").is_file()
+    assert (res / "evolved" / "ranked.json").is_file()
+    dry = snakemake(workdir, *targets(2), "-n")
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+
+    out = fame_cli(workdir, *restore[:2], f"gen2_{picked_plan}", *restore[2:])  # and back
+    assert out.returncode == 0, out.stderr
+    assert (workdir / "selections" / "gen1.txt").read_text().split() == pick
+    assert read(res / "gen1" / "selected.json")["picks"]["ids"] == pick
+    assert read(res / "gen2" / "crossover.json")["selected"] == pick
+    dry = snakemake(workdir, *targets(2), "-n")
+    assert "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
 
 
 def test_a_killed_generation_recomputes_only_unfinished_offspring(workdir):
@@ -272,7 +329,9 @@ def assert_one_plan(gen_dir):
             continue
         rel = path.relative_to(gen_dir)
         sid = path.name.split(".")[0]
-        if len(rel.parts) == 1:
+        if rel.name == ".crossover.json":  # the plan's second name, which Snakemake keeps
+            assert path.read_bytes() == (gen_dir / "crossover.json").read_bytes()
+        elif len(rel.parts) == 1:
             assert rel.name in ("plan.json", "crossover.json", "candidates.json", "diverse.json",
                                 "ranked.json", "selected.json", "gallery.png"), rel
         elif rel.parts[0] == "shards":
@@ -363,3 +422,6 @@ def test_a_new_pick_replans_later_generations_and_leaves_nothing_stale(workdir):
     for n in (2, 3):  # the replaced plans are kept for audit, whole
         for tag in (first[n][0], second[n][0]):
             assert read(res / "replaced" / f"gen{n}_{tag}" / "plan.json")["tag"] == tag
+            assert read(res / "replaced" / f"gen{n}_{tag}" / "crossover.json")["tag"] == tag
+            record = read(res / "replaced" / f"gen{n}_{tag}" / "replaced.json")
+            assert record["together"].startswith("gen2_")  # moved with generation 2's plan

@@ -91,7 +91,9 @@ def test_shape_view_scores_partial_shapes_and_glb(evolved):
     glb = client.get(info["model"])
     assert glb.status_code == 200 and glb.mimetype == "model/gltf-binary"
     scene = trimesh.load(io.BytesIO(glb.data), file_type="glb")
-    assert sorted(scene.graph.nodes_geometry) == sorted(f"part_{i}" for i in shape.part_ids)
+    from fame.geometry.export import node_names  # one node per part, named by the part
+
+    assert sorted(scene.graph.nodes_geometry) == sorted(node_names(shape))
     low, high = scene.bounds
     extent = np.ptp(shape.vertices[np.unique(shape.faces)], axis=0)
     # +Z up becomes glTF's +Y up; the model stands on y = 0
@@ -246,6 +248,11 @@ BAD_REQUESTS = [
     ("get", "/thumb/0/gen1_o0000.png", None, 404),
     ("get", "/api/generation/7", None, 404),
     ("get", "/generation/7", None, 404),
+    ("get", "/shape/gen1_000000_o0001", None, 404),
+    ("get", "/replaced/gen1_000000", None, 404),
+    ("get", "/api/replaced/..%2F..%2Fconfig", None, 404),
+    ("get", "/thumb/replaced/gen1_000000/gen1_000000_o0001.png", None, 404),
+    ("get", "/no/such/page", None, 404),
     ("get", "/static/../config.yaml", None, 404),
     ("post", "/api/generation/1/selection", {"ids": ["gen1_o9999"]}, 400),
     ("post", "/api/generation/1/selection", {"ids": ["gen1_TAG_o9999"]}, 404),
@@ -285,9 +292,14 @@ def test_bad_requests_get_a_clear_4xx_and_change_nothing(project):
             resp = client.post(url, data=body, content_type="text/plain")
         else:
             resp = getattr(client, method)(url, **({} if body is None else {"json": body}))
-        assert resp.status_code == status, (method, url, str(body)[:200], resp.get_json())
-        assert resp.is_json and resp.get_json()["error"], (url, resp.data[:200])
-        assert "/tmp" not in resp.get_json()["error"] and ".tmp" not in resp.get_json()["error"]
+        assert resp.status_code == status, (method, url, str(body)[:200], resp.data[:300])
+        if url.startswith(("/api/", "/thumb/", "/static/")):
+            assert resp.is_json and resp.get_json()["error"], (url, resp.data[:200])
+            message = resp.get_json()["error"]
+        else:  # a page answers a page, even to refuse
+            assert resp.mimetype == "text/html" and b'id="missing-message"' in resp.data, url
+            message = resp.data.decode()
+        assert "/tmp" not in message and ".tmp" not in message
     assert mtimes(project) == before
     assert not (project / "selections").exists()
 
@@ -345,8 +357,9 @@ def wait_for(condition, timeout=30.0):
     raise AssertionError("the page did not change in time")
 
 
-def run_from_page(web):
-    """Click Run on a generation page and follow the progress bar to the end; its values."""
+def run_from_page(web, during=None):
+    """Click Run on a generation page and follow the progress bar to the end; its values.
+    ``during()`` is called once while the run is going."""
     from selenium.webdriver.common.by import By
 
     d = web.driver
@@ -360,9 +373,65 @@ def run_from_page(web):
             break
         state = d.find_element(By.ID, "run-state").text
         assert "failed" not in state, d.find_element(By.ID, "log").text
+        if during is not None and "running" in state:
+            during()
+            during = None
         time.sleep(0.5)
     assert d.find_elements(By.ID, "next-link"), seen[-3:]
+    assert during is None, "the run ended before anything was done during it"
     return seen
+
+
+def crawl(web, url):
+    """Follow every link of the studio from its home page: each page is fetched (it must answer
+    HTML with 200) and opened in the browser (links are drawn by its scripts), each file link
+    (pictures, models, downloads) fetched once. Returns the pages, the files, and every broken
+    link or JSON page as ``(link, the page it is on, what it answered)``."""
+    import urllib.error
+    import urllib.request
+
+    from selenium.webdriver.common.by import By
+
+    def fetch(link):
+        try:
+            with urllib.request.urlopen(link) as r:
+                return r.status, r.headers.get_content_type()
+        except urllib.error.HTTPError as exc:
+            return exc.code, exc.headers.get_content_type()
+
+    d = web.driver
+    pages, files, broken, queue = set(), set(), [], [(f"{url}/", None)]
+    while queue:
+        page, source = queue.pop()
+        if page in pages:
+            continue
+        pages.add(page)
+        status, kind = fetch(page)
+        if status != 200 or kind != "text/html":
+            broken.append((page, source, (status, kind)))
+            continue
+        d.get(page)  # links are drawn once the page has its data: the 3D view need not be
+        wait_for(lambda: d.execute_script(
+            "return window.studioReady || (document.querySelector('header nav a') && "
+            "document.getElementById('summary').textContent) || null"))
+        assert not d.find_element(By.ID, "error").text, (page, d.find_element(By.ID, "error").text)
+        links = d.execute_script(
+            "return [...document.querySelectorAll('a[href]')]"  # SVG links too (the lineage)
+            ".map((a) => new URL(a.getAttribute('href'), location.href).href)"
+            ".concat([...document.images].map((i) => i.src))")
+        for link in links:
+            link = link.split("#")[0]
+            if not link.startswith(url):
+                continue
+            if link[len(url):].startswith(("/api/", "/thumb/", "/static/")):
+                if link not in files:
+                    files.add(link)
+                    status, kind = fetch(link)
+                    if status != 200 or kind == "application/json":
+                        broken.append((link, page, (status, kind)))
+            elif link not in pages:
+                queue.append((link, page))
+    return pages, files, broken
 
 
 @needs_browser
@@ -422,16 +491,39 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         boxes[1].click()
         boxes[2].click()
         again = [boxes[1].get_attribute("data-id"), boxes[2].get_attribute("data-id")]
+        third = [boxes[3].get_attribute("data-id")]
         d.find_element(By.ID, "save").click()
         wait_for(lambda: "wrote" in d.find_element(By.ID, "saved").text)
         assert read_selection(project / "selections" / "gen1.txt", 1) == again
         assert "have not been run yet" in d.find_element(By.ID, "pick-note").text
-        run_from_page(web)
-        # the page shows what the run made without a reload
+
+        def save_another_pick():  # in the middle of the run: refused, nothing changes
+            for box in d.find_elements(By.CSS_SELECTOR, ".pick-box:checked"):
+                box.click()
+            d.find_element(By.CSS_SELECTOR, f".pick-box[data-id='{third[0]}']").click()
+            d.find_element(By.ID, "save").click()
+            wait_for(lambda: "keeps them" in d.find_element(By.ID, "error").text)
+            assert read_selection(project / "selections" / "gen1.txt", 1) == again
+            api = app.test_client().post("/api/generation/1/selection", json={"ids": third})
+            assert api.status_code == 409 and "save these after it ends" in api.get_json()["error"]
+
+        run_from_page(web, during=save_another_pick)
+        # the page shows what the run made without a reload, bred from the picks it started with
         wait_for(lambda: "was bred from these" in d.find_element(By.ID, "pick-note").text)
         new = read(project / "results/gen2/candidates.json")
         assert new["tag"] != old["tag"] and read(
             project / "results/gen2/crossover.json")["selected"] == again
+        chosen = read(project / "results/gen1/selected.json")
+        assert chosen["ids"] == chosen["picks"]["ids"] == again
+        ticked = [b.get_attribute("data-id")
+                  for b in d.find_elements(By.CSS_SELECTOR, ".pick-box:checked")]
+        assert ticked == again
+        # after the run the same save is made, and generation 2 says it is out of date
+        after = app.test_client().post("/api/generation/1/selection", json={"ids": third})
+        assert after.status_code == 200 and read_selection(
+            project / "selections" / "gen1.txt", 1) == third
+        assert "have not been run yet" in " ".join(
+            app.test_client().get("/api/generation/2").get_json()["out_of_date"])
         web.open(f"{url}/generation/2")
         shown = d.execute_script(THUMBNAIL_PIXELS)
         current = valid_ids(project, 2)
@@ -453,11 +545,28 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         web.screenshot(tmp_path / "dropped.png")
         stale = old["shapes"][0]["id"]  # an id of the replaced plan
         d.get(f"{url}/shape/{stale}")
-        assert "which another plan replaced" in d.page_source
+        assert f"which plan {new['tag']} of generation 2 replaced" in d.page_source
+        d.find_element(By.ID, "missing-link").click()
+        wait_for(lambda: d.execute_script("return window.studioReady || null"))
+        assert f"Replaced plan gen2_{old['tag']}" in d.find_element(By.ID, "replaced-title").text
+        cards = d.find_elements(By.CSS_SELECTOR, "#grid .card")
+        assert len(cards) == sum(c["status"] in ("ranked", "not_diverse") for c in old["shapes"])
+        assert f"fame replaced restore gen2_{old['tag']}" in d.find_element(By.ID, "restore").text
+        d.get(f"{url}/shape/gen2_000000_o0001")
+        assert "no plan of it ever had that id" in d.find_element(By.ID, "missing-message").text
+
+        began = time.time()
+        pages, files, broken = crawl(web, url)
+        crawled = time.time() - began
+        assert not broken, broken[:5]
+        assert f"{url}/replaced/gen2_{old['tag']}" in pages and f"{url}/lineage" in pages
+        shown = {p.rsplit("/", 1)[1] for p in pages if "/shape/" in p}
+        assert set(valid_ids(project, 2)) | {gone} <= shown
     with capsys.disabled():
         print(f"\nstudio in Chromium: generation page ({len(want)} picked of "
               f"{len(valid_ids(project))}) ready in {ms:.0f} ms, shape page {shape_ms:.0f} ms, "
-              f"lineage {lineage_ms:.0f} ms")
+              f"lineage {lineage_ms:.0f} ms; crawled {len(pages)} pages and {len(files)} "
+              f"files in {crawled:.0f} s")
 
 
 def test_fame_select_writes_the_next_constraints_too(project, capsys):

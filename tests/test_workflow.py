@@ -98,12 +98,40 @@ def test_workflow_runs_and_resumes(workdir):
     assert candidates["generation"] == 1 and candidates["candidates"] == len(plan["candidates"])
     assert composed == 4 or candidates["candidates"] == 16  # 4 composed, or 4 x 4 moves tried
     assert (res / "evolved" / "lineage.png").exists() and (res / "gen1" / "gallery.png").exists()
+    assert_the_run_audited_the_shown_shapes(res, candidates)
     again = snakemake(workdir)
     assert again.returncode == 0 and "Nothing to be done" in again.stdout + again.stderr
     report = snakemake(workdir, "--report", str(workdir / "report.html"))
     assert report.returncode == 0, report.stderr[-2000:]
     html = (workdir / "report.html").read_text(errors="replace")
     assert "Gallery" in html and "Partial matching" in html and "Evolution" in html
+
+
+def assert_the_run_audited_the_shown_shapes(res, candidates):
+    """evolved/audit.json, made by the run: the shapes the evolved gallery shows first, in its
+    order, measured for today's union, so that the studio's shape pages show their checks and
+    say of every other shape why it is not measured."""
+    import hashlib
+
+    from fame.studio.folder import ResultsFolder
+    from fame.studio.views import shape
+
+    audit = json.loads((res / "evolved" / "audit.json").read_text())
+    union = [e["id"] for e in json.loads((res / "evolved" / "ranked.json").read_text())["shapes"]]
+    assert union and audit["ranked"] == hashlib.sha256(
+        (res / "evolved" / "ranked.json").read_bytes()).hexdigest()
+    assert [m["id"] for m in audit["shapes"]] == union[:24] and audit["shown"] == len(union[:24])
+    assert [m["rank"] for m in audit["shapes"]] == list(range(1, len(union[:24]) + 1))
+    folder = ResultsFolder(res, res.parent / "selections")
+    for sid in union[:24]:
+        page = shape(folder, sid)
+        assert page["audit"]["pass"] in (True, False) and page["audit_note"] is None
+    for c in candidates["shapes"]:
+        if c["id"] not in union:
+            note = shape(folder, c["id"])["audit_note"]
+            assert note.startswith("Not measured: the audit measures the shapes the evolved "
+                                   "gallery shows first, and this one is not in the evolved "
+                                   "union: "), note
 
 
 def test_bad_config_is_one_clear_error(workdir):

@@ -10,7 +10,7 @@ import argparse
 import sys
 
 from ..errors import FameError
-from . import commands
+from . import commands, export_cmd, replaced_cmd
 
 
 def caps(text: str):
@@ -43,6 +43,17 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", required=True, help="PNG to write")
     s.add_argument("--size", type=int, default=800, help="picture side in pixels")
     s.set_defaults(func=commands.cmd_render)
+
+    s = sub.add_parser("export", help="write one shape as GLB, OBJ (+ MTL), PLY or STL, in "
+                                      "metres, for other programs")
+    s.add_argument("shape", help="the shape's ID.json (an offspring's or any shape's, its "
+                                 "ID.ply beside it)")
+    s.add_argument("-o", "--output", required=True,
+                   help="file to write; its suffix picks the format: .glb (a named node per "
+                        "part, its name, label, id and origin in the node's extras), .obj (a "
+                        "group per part, a material per label in an .mtl beside it), .ply or "
+                        ".stl (one mesh)")
+    s.set_defaults(func=export_cmd.cmd_export)
 
     s = sub.add_parser("sheet", help="contact sheet of the shapes in folders or files")
     s.add_argument("paths", nargs="+", help="folders of shapes and/or ID.json files")
@@ -163,6 +174,29 @@ def parser() -> argparse.ArgumentParser:
                         "offspring of generation N+1 keeps (none given: unconstrained)")
     s.set_defaults(func=commands.cmd_select)
 
+    s = sub.add_parser("replaced", help="the plans a new pick or constraint replaced "
+                                        "(RESULTS/replaced/): list them, or restore one")
+    rp = s.add_subparsers(dest="replaced_command", required=True)
+    t = rp.add_parser("list", help="each replaced plan: generation, tag, when, offspring, the "
+                                   "picks it was bred from")
+    t.add_argument("--results", default="results", help="the evolution's results folder")
+    t.add_argument("--json", action="store_true", help="one line of JSON")
+    t.set_defaults(func=replaced_cmd.cmd_replaced_list)
+    t = rp.add_parser("restore", help="bring back generation N's plan genN_TAG and the later "
+                                      "generations replaced with it; the plans in their place "
+                                      "move into replaced/")
+    t.add_argument("name", help="the replaced plan, genN_TAG (fame replaced list names them)")
+    t.add_argument("--workdir", default=".", help="the workflow's folder")
+    t.add_argument("--results", default="results",
+                   help="the evolution's results folder (evolution.results), under --workdir")
+    t.add_argument("--selections", default="selections",
+                   help="the selections folder (evolution.selections), under --workdir")
+    t.add_argument("--snakefile", default=None, help="passed on to snakemake (evolved/ is "
+                                                     "rebuilt)")
+    t.add_argument("--configfile", default=None, help="passed on to snakemake")
+    t.add_argument("--cores", type=int, default=2, help="--cores of that run")
+    t.set_defaults(func=replaced_cmd.cmd_replaced_restore)
+
     s = sub.add_parser("compare", help="are two runs the same? compare the JSON and PLY "
                                        "artefacts of two results folders byte for byte "
                                        "(exit status 1 when they differ)")
@@ -252,7 +286,7 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("bench", help="benchmarks, printing JSON")
     s.add_argument("what", choices=["preprocess", "score", "matching", "offspring", "lfd",
                                     "evolution", "evolved-searches", "training", "segment",
-                                    "studio"],
+                                    "studio", "export"],
                    help="score and matching read the models of results/models, training the "
                         "library of results/ (run snakemake first)")
     s.add_argument("--json", action="store_true", help="one line of JSON")
@@ -263,7 +297,8 @@ def parser() -> argparse.ArgumentParser:
                    help="offspring: only children whose combinatorial search finds every parent "
                         "category at >= 0.9")
     s.add_argument("--results", default="results",
-                   help="studio: the evolution's results folder (its thumbs/ made)")
+                   help="studio: the evolution's results folder (its thumbs/ made); export: "
+                        "the results whose first 24 evolved shapes are exported to GLB")
     s.add_argument("--generation", type=int, default=None,
                    help="studio: the generation page to load (default: the one with the most "
                         "valid offspring)")

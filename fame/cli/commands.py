@@ -255,7 +255,12 @@ def cmd_eval(args):
 
 def cmd_select(args):
     from ..evolution.selections import check_labels, write_constraints, write_selection
+    from ..workflow import lock_holder
 
+    busy = lock_holder(".")
+    if busy:
+        raise FameError(f"picks are not saved while a run goes on: {busy}; the run keeps the "
+                        "picks it started with")
     nxt = args.generation + 1
     labels = None if args.constraints is None else check_labels(
         args.constraints, f"--constraints of generation {nxt}")

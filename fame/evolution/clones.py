@@ -22,6 +22,10 @@ THRESHOLD = 0.012
 #: Points sampled on each surface: the first QUERIES of them are measured against all of the
 #: other's (a dense target keeps the sampling noise of a 2048-point measure out of it).
 DENSE, QUERIES = 20000, 2048
+#: Points per leaf of the samples' k-d trees: larger leaves than scipy's 16 answer the queries
+#: of points far from the other surface (most pairs of shapes) about twice as fast, and near
+#: ones as fast, with the same distances (the nearest point is found whatever the tree).
+LEAF = 64
 
 
 class Dense(np.ndarray):
@@ -34,7 +38,7 @@ class Dense(np.ndarray):
         if getattr(self, "_tree", None) is None:
             from scipy.spatial import cKDTree
 
-            self._tree = cKDTree(np.asarray(self))
+            self._tree = cKDTree(np.asarray(self), leafsize=LEAF)
         return self._tree
 
     @property
@@ -58,7 +62,11 @@ def _tree(points):
         return points.tree
     from scipy.spatial import cKDTree
 
-    return cKDTree(np.asarray(points))
+    return cKDTree(np.asarray(points), leafsize=LEAF)
+
+
+def _centre(points) -> np.ndarray:
+    return points.centre if isinstance(points, Dense) else np.asarray(points).mean(axis=0)
 
 
 def chamfer(a, b, diagonal: float, queries: int = QUERIES) -> float:
@@ -105,12 +113,41 @@ def diagonal(points) -> float:
     return float(np.linalg.norm(np.ptp(np.asarray(points), axis=0)))
 
 
+#: The cut of :func:`beyond`, a multiple of the distance to beat: farther points count at it.
+CUT = 1.5
+
+
+def beyond(a, b, diagonal: float, limit: float, queries: int = QUERIES) -> bool:
+    """Whether ``chamfer(a, b, diagonal)`` is certainly above ``limit``, looked at quickly.
+
+    Each distance of the two one-sided means is cut at :data:`CUT` times ``limit`` (of the
+    diagonal): a point farther from the other surface counts at the cut, which a k-d tree
+    answers without searching far (ten times faster for the points of a surface far from
+    the other). The cut means are a lower bound of :func:`chamfer`'s, in floating point too
+    (each term is no larger, and rounding keeps the order), so ``True`` is never wrong.
+    """
+    cut = CUT * limit * diagonal
+    sides = [np.minimum(_tree(y).query(np.asarray(x)[:queries], distance_upper_bound=cut)[0],
+                        cut).mean() for x, y in ((a, b), (b, a))]
+    return float((sides[0] + sides[1]) / 2 / diagonal) > limit * (1 + 1e-9)
+
+
 def nearest(points, others: dict):
     """``(id, distance)`` of the nearest of ``others`` (id -> dense points) by :func:`chamfer`
-    over ``points``' diagonal; ``(None, inf)`` when there are none."""
+    over ``points``' diagonal; ``(None, inf)`` when there are none.
+
+    The others are measured nearest centre first; one that :func:`beyond` already puts past
+    the nearest so far cannot be the nearest and is not measured in full, so the answer is
+    that of measuring every one (ties go to the smaller id).
+    """
     diag = diagonal(points)
     best = (None, float("inf"))
-    for sid, pts in others.items():
+    centre = _centre(points)
+    for sid in sorted(others, key=lambda k: (float(np.linalg.norm(_centre(others[k]) - centre)),
+                                             k or "")):
+        pts = others[sid]
+        if best[0] is not None and beyond(points, pts, diag, best[1]):
+            continue
         d = chamfer(points, pts, diag)
         if (d, sid or "") < (best[1], best[0] or ""):
             best = (sid, d)

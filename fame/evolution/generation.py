@@ -6,7 +6,9 @@ or ``dropped`` with its reason, counted by kind; each composed one with its
 ``checks``: its worst ``overlap`` of parts of different origins and the
 ``rooms`` of its seats and beds), sets aside the valid
 offspring that are clones of a better ranked one (``not_diverse``, with
-``clone_of`` and the reason kind ``clone``), keeps the most distinct
+``clone_of`` and the reason kind ``clone``; a reason naming a candidate that was not kept
+either goes on to the shape kept at the end of the chain, :func:`name_kept_twins`), keeps
+the most distinct
 ``fraction`` of the other valid offspring by farthest point sampling on their light
 field descriptors (``diverse.json``) and ranks those by their scores
 (``ranked.json``). :func:`select` picks the next generation's parents: the
@@ -17,6 +19,7 @@ artefacts so that a changed parent re-runs what it feeds).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -42,6 +45,67 @@ def reason_kind(reason: str) -> str:
         if reason.startswith(prefix):
             return kind
     return "other"
+
+
+#: A reason that names the shape a candidate repeats: ``clone of ID: ...`` (the plan's
+#: clone check, :func:`fame.evolution.crossover.clone_of`, and the generation's) and
+#: ``duplicate of ID (...)`` (the plan's duplicate check).
+REPEATS = re.compile(r"^(?:clone|duplicate) of ([A-Za-z0-9_-]+)")
+
+
+def _repeated(entry: dict):
+    """The id a candidate's reason says it repeats, else ``None``."""
+    if entry.get("clone_of"):
+        return entry["clone_of"]
+    found = REPEATS.match(entry.get("reason") or "")
+    return found.group(1) if found else None
+
+
+def _valid(entry: dict) -> bool:
+    """Whether a candidate is a valid offspring of its generation (ranked, or left out by
+    the diversity selection alone), one a user may pick."""
+    return entry["status"] in ("ranked", "not_diverse") and not entry.get("clone_of")
+
+
+def name_kept_twins(candidates: list) -> None:
+    """Where a candidate's reason names a candidate of its generation that was not kept
+    either, follow the chain and say so in its reason, in place.
+
+    A plan drops a clone or a duplicate of a candidate composed before it; that candidate
+    may then be dropped by its offspring job, or set aside as a clone of a better ranked
+    one. The reason then goes on to name the valid offspring (or parent) the chain ends at,
+    ``...; X was not kept either (it repeats Y), so this one repeats Y, which is ranked``, or
+    says ``...; X was not kept either (it was dropped: unstable), so no shape this one repeats
+    was kept``.
+
+    Parameters
+    ----------
+    candidates : list of dict
+        A generation's ``candidates.json`` entries with their final status.
+    """
+    by_id = {c["id"]: c for c in candidates}
+    for c in candidates:
+        first = _repeated(c)
+        if first not in by_id or _valid(by_id[first]):
+            continue  # a shape outside the generation (a parent), or a valid one
+        path, end = [], first
+        while end in by_id and not _valid(by_id[end]) and end not in path and end != c["id"]:
+            path.append(end)
+            end = _repeated(by_id[end])
+        links = [*path[1:], *([] if end is None else [end])]
+        steps = [f"{'it' if k == 0 else a} repeats {b}"
+                 for k, (a, b) in enumerate(zip(path, links))]
+        if end is not None and end not in path and end != c["id"]:
+            said = (f"this one repeats {end}, a parent" if end not in by_id else
+                    f"this one repeats {end}, which is ranked"
+                    if by_id[end]["status"] == "ranked" else
+                    f"this one repeats {end}, a valid offspring the diversity selection left out")
+        else:  # the chain ends at a dropped candidate (or, never made, goes round)
+            if end is None:
+                why = reason_kind(by_id[path[-1]].get("reason") or "").replace("_", " ")
+                steps.append(f"{'it' if len(path) == 1 else path[-1]} was dropped: {why}")
+            said = "no shape this one repeats was kept"
+        c["reason"] = f"{c['reason']}; {first} was not kept either ({', '.join(steps)}), so {said}"
 
 
 def offspring_descriptor(plan: dict, gen_dir, sid: str):
@@ -134,6 +198,7 @@ def aggregate(plan: dict, shards: list, gen_dir, fraction: float, seed: int,
             entry["reason_kind"] = kind
             counts[kind] = counts.get(kind, 0) + 1
         candidates.append(entry)
+    name_kept_twins(candidates)
     statuses = {}
     for e in candidates:
         statuses[e["status"]] = statuses.get(e["status"], 0) + 1
@@ -167,7 +232,7 @@ def varied_best(entries, keep: int) -> list:
 
 
 def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: int,
-           selection=None, tag=None) -> dict:
+           selection=None, tag=None, text: str | None = None) -> dict:
     """The ``selected.json`` of a generation: the next generation's parents.
 
     Parameters
@@ -186,20 +251,27 @@ def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: i
         generation than ``tag`` is not used, and ``stale_selection`` says so.
     tag : str, optional
         The generation's plan tag.
+    text : str, optional
+        The content of ``selection`` as read when the run was asked for (the workflow reads
+        it then, so that a save while the run goes on cannot change what it breeds from);
+        else it is read now. ``picks`` records it (:func:`~.selections.pick_record`).
     """
     from .offspring import digest
     from .population import member_files
 
-    from .selections import read_selection, stale_pick
+    from .selections import pick_record, pick_text, read_selection, stale_pick
 
-    stale = stale_pick(selection, generation, tag) if selection is not None else None
+    if selection is not None and text is None:
+        text = pick_text(selection)
+        selection = selection if text is not None else None
+    stale = stale_pick(selection, generation, tag, text) if selection is not None else None
     if stale:
         stale = (f"selections/{Path(selection).name} names shapes of plan {stale} of generation "
                  f"{generation}, which is now plan {tag}; it is not used (pick again)")
         print(f"fame: {stale}")
         selection = None
     if selection is not None:
-        ids, by = read_selection(selection, generation, set(candidates)), "user"
+        ids, by = read_selection(selection, generation, set(candidates), text), "user"
     elif generation == 0:
         ids, by = [e["id"] for e in ranked["shapes"]], "config"
     else:
@@ -212,7 +284,8 @@ def select(generation: int, ranked: dict, candidates, shape_paths: dict, keep: i
                        "digest": digest([files["shape"], mesh, files["contacts"],
                                          files["groups"], files["labels"]])})
     out = {"format": "fame-selected/1", "generation": generation, "by": by,
-           "keep": keep, "ids": ids, "shapes": shapes}
+           "keep": keep, "ids": ids, "shapes": shapes,
+           "picks": pick_record(selection, text, ids) if by == "user" else None}
     if tag is not None:
         out["tag"] = tag
     if stale:

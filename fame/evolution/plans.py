@@ -24,8 +24,16 @@ folder and every later generation's (made from it) are moved, each by one
 rename, into ``replaced/genN_TAG/``, and ``evolved/`` (their union) is
 removed; the latest generation goes first, so a crash at any point leaves
 each generation's folder whole (its old plan) or gone, never a mix, and the
-next run finishes the job. Nothing reads ``replaced/``: it is there for the
-user to audit or delete.
+next run finishes the job.
+
+A replaced plan's folder is whole, its ``crossover.json`` included: Snakemake
+deletes a checkpoint's output before it runs the job again, so each plan's
+``crossover.json`` has a second name, :data:`KEPT_PLAN` (a hard link, else a
+copy), that Snakemake does not know and that :func:`adopt` turns back into
+``crossover.json`` when it moves the folder. Each moved folder gets
+``replaced.json`` (:data:`RECORD`): when, and by which plan of which generation.
+``fame replaced list`` shows them and ``fame replaced restore`` brings one back
+(:mod:`fame.evolution.replaced`).
 """
 
 from __future__ import annotations
@@ -39,7 +47,7 @@ from pathlib import Path
 
 from ..atomic import write_json
 from ..errors import FameError
-from ..schemas import read_json
+from ..schemas import read_json, validate
 
 #: Hex digits of a plan tag.
 TAG_DIGITS = 6
@@ -51,6 +59,10 @@ OFFSPRING_ID = re.compile(r"gen([1-9][0-9]*)_([0-9a-f]{6}|[0-9a-f]{12})_o([0-9]{
 MARKER = "plan.json"
 #: Where the folders of replaced plans go, under the evolution's results folder.
 REPLACED = "replaced"
+#: The second name of a generation's ``crossover.json``, which Snakemake does not delete.
+KEPT_PLAN = ".crossover.json"
+#: A replaced plan's record in its folder: when, and by which plan.
+RECORD = "replaced.json"
 
 
 def offspring_id(generation: int, tag: str, k: int) -> str:
@@ -105,8 +117,36 @@ def _later_generations(gen_dir: Path) -> list:
     return sorted(later, key=lambda p: -int(p.name[3:]))
 
 
-def _move(folder: Path, log) -> None:
-    """Move a generation's folder into ``replaced/`` by one rename (see the module doc)."""
+def keep_plan(path) -> None:
+    """Give a generation's ``crossover.json`` its second name :data:`KEPT_PLAN` (a hard link
+    where the file system has them, else a copy), so that its folder stays whole when it is
+    replaced."""
+    path = Path(path)
+    kept = path.parent / KEPT_PLAN
+    tmp = path.parent / f"{KEPT_PLAN}.new"
+    tmp.unlink(missing_ok=True)
+    try:
+        os.link(path, tmp)
+    except OSError:
+        shutil.copy2(path, tmp)
+    os.replace(tmp, kept)
+
+
+def _whole(folder: Path) -> None:
+    """A moved folder's ``crossover.json`` back from its second name (see :func:`keep_plan`)."""
+    kept, plan = folder / KEPT_PLAN, folder / "crossover.json"
+    if kept.is_file() and not plan.is_file():
+        os.replace(kept, plan)
+    else:
+        kept.unlink(missing_ok=True)
+
+
+def _move(folder: Path, log, by: dict | None = None, together: str | None = None) -> Path:
+    """Move a generation's folder into ``replaced/`` by one rename (see the module doc); ``by``
+    (the generation and tag of the plan that replaces it) and ``together`` (the name, in
+    ``replaced/``, of the earliest folder moved with it) go into its :data:`RECORD`."""
+    import datetime
+
     held = marker(folder)
     tag = held["tag"] if held else "untagged"
     target = folder.parent / REPLACED / f"{folder.name}_{tag}"
@@ -114,7 +154,14 @@ def _move(folder: Path, log) -> None:
     if target.exists():  # the same plan replaced before: the same files
         _remove(target)
     os.replace(folder, target)
+    _whole(target)
+    when = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    record = {"format": "fame-replaced/1", "generation": int(folder.name[3:]), "tag": tag,
+              "replaced_at": when, "replaced_by": by, "together": together or target.name}
+    validate(record, "replaced", target / RECORD)
+    write_json(target / RECORD, record)
     log(f"moved {folder.name}/ (plan {tag}) to {REPLACED}/{target.name}/")
+    return target
 
 
 def _remove(folder: Path) -> None:
@@ -140,15 +187,28 @@ def adopt(gen_dir, generation: int, tag: str, digest: str, log=print) -> list:
     held = marker(gen_dir)
     moved = []
     if _has_content(gen_dir) and not (held and held.get("tag") == tag):
-        stale = [*_later_generations(gen_dir), gen_dir]
-        if (root / "evolved").is_dir():
-            _remove(root / "evolved")
-            log("removed evolved/ (the union of the replaced generations)")
-        for folder in stale:
-            _move(folder, log)
-            moved.append(folder.name)
+        moved = set_aside(gen_dir, {"generation": generation, "tag": tag}, log)
     data = {"format": "fame-plan/1", "generation": generation, "tag": tag, "digest": digest}
     if moved or held != data:  # an unchanged marker stays untouched
         write_json(gen_dir / MARKER, data)
+    return moved
+
+
+def set_aside(gen_dir, by: dict, log=print) -> list:
+    """Move a generation's folder and every later generation's into ``replaced/`` (the latest
+    first), after removing ``evolved/``; ``by`` names the plan that replaces them. Returns
+    the names of the folders moved."""
+    gen_dir = Path(gen_dir)
+    root = gen_dir.parent
+    if (root / "evolved").is_dir():
+        _remove(root / "evolved")
+        log("removed evolved/ (the union of the replaced generations)")
+    held = marker(gen_dir)
+    together = f"{gen_dir.name}_{held['tag'] if held else 'untagged'}"
+    moved = []
+    for folder in [*_later_generations(gen_dir), gen_dir]:
+        if folder.is_dir():
+            _move(folder, log, by, together)
+            moved.append(folder.name)
     return moved
 

@@ -29,9 +29,10 @@ def generation_ids(index: dict) -> list:
     return valid_ids(index)
 
 
-def listed(path, what: str) -> list:
+def listed(path, what: str, text: str | None = None) -> list:
     """``(line number, entry)`` of a user's list file (the ``what`` in errors): one entry per
-    line, ``#`` starts a comment, blank lines skipped.
+    line, ``#`` starts a comment, blank lines skipped. ``text`` is the file's content where it
+    was read before (a run's picks are read when the run is asked for: :func:`pick_record`).
 
     Raises
     ------
@@ -40,19 +41,21 @@ def listed(path, what: str) -> list:
     """
     path = Path(path)
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
+        lines = (path.read_text(encoding="utf-8") if text is None else text).splitlines()
     except (OSError, UnicodeDecodeError) as exc:
         raise FameError(f"cannot read the {what}: {exc}", path) from None
     return [(k + 1, x) for k, x in enumerate(line.split("#")[0].strip() for line in lines) if x]
 
 
-def read_selection(path, generation: int, known=None) -> list:
+def read_selection(path, generation: int, known=None, text: str | None = None) -> list:
     """The ids of a user's selection file ``selections/genN.txt`` (one per line, ``#`` comments).
 
     Parameters
     ----------
     known : collection of str, optional
         The ids the generation has; others are refused.
+    text : str, optional
+        The file's content as read before (else it is read now).
 
     Raises
     ------
@@ -61,7 +64,7 @@ def read_selection(path, generation: int, known=None) -> list:
         an unknown id (one of another plan of the generation: its offspring
         were bred from other parents).
     """
-    entries = listed(path, "selection")
+    entries = listed(path, "selection", text)
     if not entries:
         raise FameError("the selection names no shape (one id per line)", path)
     seen = {}
@@ -126,7 +129,7 @@ def check_selections(folder, generations: int, initial_ids, results="results",
         read_selection(path, gen, known)
 
 
-def stale_pick(path, generation: int, tag) -> str | None:
+def stale_pick(path, generation: int, tag, text: str | None = None) -> str | None:
     """The plan tag of a pick file whose every id belongs to another plan of the generation than
     plan ``tag`` (a pick made before the generation was bred again from other parents), else
     ``None``. Such a pick cannot name a current shape, and is not used."""
@@ -135,7 +138,7 @@ def stale_pick(path, generation: int, tag) -> str | None:
     if tag is None or generation == 0:
         return None
     tags = set()
-    for _, sid in listed(path, "selection"):
+    for _, sid in listed(path, "selection", text):
         match = OFFSPRING_ID.fullmatch(sid)
         if not match or int(match.group(1)) != generation:
             return None
@@ -164,6 +167,34 @@ def write_selection(generation: int, ids, folder="selections", results="results"
     with atomic_path(path) as out:
         out.write_text("".join(f"{i}\n" for i in ids))
     return path
+
+
+def pick_text(path) -> str | None:
+    """The content of a user's pick file now (``None`` without one): what a run asked for now
+    breeds from, whatever is saved while it runs.
+
+    Raises
+    ------
+    FameError
+        For a file that cannot be read or is not UTF-8.
+    """
+    if path is None or not Path(path).is_file():
+        return None
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FameError(f"cannot read the selection: {exc}", path) from None
+
+
+def pick_record(path, text: str | None, ids) -> dict | None:
+    """What ``selected.json`` says of the pick it took: the file, the SHA-256 of its content as
+    read when the run was asked for, and the ids it names (``None`` where no pick was used)."""
+    import hashlib
+
+    if path is None or text is None:
+        return None
+    return {"file": str(path), "sha256": hashlib.sha256(text.encode("utf-8")).hexdigest(),
+            "ids": list(ids)}
 
 
 def pickable(generation: int, results="results"):
@@ -196,7 +227,15 @@ def check_ids(ids, generation: int, known, where: str) -> list:
         raise FameError(f"{len(ids)} ids, but generation {generation} has only {len(known)} "
                         "shapes to pick", where)
     for sid in ids:
-        _check_id(sid, generation, known, where)
+        _check_id(sid, generation, None, where)
+    unknown = [sid for sid in ids if known is not None and sid not in known]
+    if len(unknown) == 1:
+        _check_id(unknown[0], generation, known, where)
+    elif unknown:
+        why = (" (ids of an earlier plan of the generation, bred from other parents: pick "
+               "again from the current one)" if generation > 0 else "")
+        raise FameError(f"generation {generation} has no offspring "
+                        f"{', '.join(repr(i) for i in unknown)}{why}", where)
     return list(ids)
 
 

@@ -79,3 +79,13 @@ def evolution_checks(checks) -> dict:
                         "volume", "config", "evolution/checks/interpenetration")
     return {"bounds": Bounds((float(scale[0]), float(scale[1])), float(aspect)),
             "interpenetration": float(share)}
+
+
+def logs_name(results: str) -> str:
+    """The folder name of an evolution's logs and benchmarks (``logs/NAME/``,
+    ``benchmarks/NAME/``): ``evolution`` for ``results``, else ``evolution_`` and the results
+    folder's name."""
+    from pathlib import Path
+
+    results = str(results).rstrip("/")
+    return "evolution" if results == "results" else f"evolution_{Path(results).name}"

@@ -32,17 +32,19 @@ def parent(sid: str, source: dict, model_files, params, out, labels=None, log=pr
     return info
 
 
-def start(ids, shape_paths, selection, out, log=print) -> dict:
+def start(ids, shape_paths, selection, out, log=print, text=None) -> dict:
     """Generation 0's ``selected.json``: every initial parent, or the user's pick of them.
 
-    ``shape_paths`` are the parents' ``ID.json`` files, in the order of ``ids``.
+    ``shape_paths`` are the parents' ``ID.json`` files, in the order of ``ids``; ``text`` is
+    the pick file's content as the run read it when it was asked for (see :func:`selected`).
     """
     from .generation import select
 
     paths = dict(zip(ids, shape_paths, strict=True))
     ranked = {"shapes": [{"id": i} for i in ids]}
-    data = select(0, ranked, ids, paths, len(ids), selection or None)
+    data = select(0, ranked, ids, paths, len(ids), selection or None, text=text)
     data["population"] = list(ids)  # every initial parent, picked or not
+    validate(data, "selected", out)
     write_json(out, data)
     log(f"generation 0: {len(data['ids'])} parents by {data['by']}: {', '.join(data['ids'])}")
     return data
@@ -59,7 +61,7 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
     config's ``evolution.checks`` (:func:`fame.evolution.settings.evolution_checks`).
     """
     from .crossover import plan, retag, shards
-    from .plans import adopt, choose_tag
+    from .plans import adopt, choose_tag, keep_plan
     from .population import load_population
 
     selected = read_json(selected_path)
@@ -82,12 +84,14 @@ def crossover(selected_path, out, constraints, budget: int, seed: int, max_added
         log(data["message"])
         print(f"fame: generation {generation}: {data['message']}")
     data["selected"] = selected["ids"]
+    data["selected_by"] = selected["by"]
     data["shards"] = shards(data, shard_size)
     moved = adopt(gen_dir, generation, tag, data["digest"], log)
     if moved:
         print(f"fame: generation {generation} has a new plan ({tag}); the folders of the "
               f"plans it replaces ({', '.join(moved)}) are now under replaced/")
     write_json(out, data)
+    keep_plan(out)  # its folder stays whole if another plan replaces it
     composed = sum(c["status"] == "composed" for c in data["candidates"])
     log(f"plan {tag}: {data['moves']} allowed moves, {data['drawn']} drawn, {composed} "
         f"composed, {len(data['shards'])} offspring jobs")
@@ -135,8 +139,13 @@ def generation(plan_path, shard_paths, out, fraction: float, seed: int, rank_by:
     return summary
 
 
-def selected(ranked_path, candidates_path, selection, keep: int, out, log=print) -> dict:
-    """A generation's ``selected.json``: the user's picks, else the ``keep`` best ranked."""
+def selected(ranked_path, candidates_path, selection, keep: int, out, log=print,
+             text=None) -> dict:
+    """A generation's ``selected.json``: the user's picks, else the ``keep`` best ranked.
+
+    ``text`` is the content of the pick file ``selection`` as the workflow read it when the
+    run was asked for (``None``: read it now); its digest goes into ``picks``.
+    """
     from .generation import select
     from .selections import valid_ids
     from .offspring import paths
@@ -147,7 +156,8 @@ def selected(ranked_path, candidates_path, selection, keep: int, out, log=print)
     valid = valid_ids(summary)
     shape_paths = {i: str(paths(gen_dir, i)["shape"]) for i in valid}
     data = select(summary["generation"], ranked, valid, shape_paths, keep, selection or None,
-                  summary.get("tag"))
+                  summary.get("tag"), text)
+    validate(data, "selected", out)
     write_json(out, data)
     log(f"generation {summary['generation']}: {len(data['ids'])} parents by {data['by']}: "
         f"{', '.join(data['ids']) or 'none'}")

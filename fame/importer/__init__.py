@@ -233,13 +233,16 @@ def build_shape(shape_id: str, categories: list, parts: list, meshes: list,
     truth : list of dict, optional
         Per part its ``word`` and ``label`` (:func:`fame.importer.truth.model_truth`):
         the part's name is the word's (through the part words) and its label the
-        given one.
+        given one. Without it a part takes the name and label its source gives
+        (:attr:`SourcePart.name`, :attr:`SourcePart.label`), else a name from its
+        words and no label.
     """
     category = categories[0] if categories else None
     symmetry = symmetry_groups(meshes)
     if truth is None:
-        truth = [{"word": None, "label": None}] * len(parts)
-    shape_parts = [Part(i, part_name([t["word"]] if t["word"] else p.words, category),
+        truth = [{"word": None, "label": p.label} for p in parts]
+    shape_parts = [Part(i, part_name([t["word"]], category) if t["word"]
+                        else p.name or part_name(p.words, category),
                         t["label"], symmetry[i],
                         {"source_file": p.source_file, "source_words": list(p.words),
                          "source_group": p.group})

@@ -8,7 +8,14 @@ The parts of a single mesh file are found by, in this order:
 2. for PLY, a face property ``part``, ``label``, ``segment`` or
    ``component`` (the first present, read with plyfile);
 3. the objects / groups of an OBJ (``o`` / ``g``) or the nodes of a scene
-   (glb), when there are at least two; parts are ordered by group name;
+   (glb), when there are at least two, in the file's order (an OBJ's groups
+   in the order they first appear, a scene's meshes in the order it lists
+   them). A part takes its name and label from the file where it gives them
+   (:func:`group_identity`): a scene node's ``extras`` (``name``, ``label``,
+   as ``fame export`` writes them), else a group named after a part name
+   (``leg``, or ``leg_3`` as exported) and a material named after a
+   functionality label (``usemtl support``); ``meta.source.labels`` is then
+   ``groups``;
 4. **fallback for an unsegmented mesh**: after welding duplicate vertices,
    its connected components. Crumbs, components with less than
    :data:`CRUMB_AREA` (0.5 %) of the total area or less than
@@ -26,6 +33,7 @@ import numpy as np
 
 from ..geometry.cleaning import clean_mesh
 from ..errors import FameError
+from ..vocab import LABELS, PART_NAMES
 from .parts import SourcePart, check_raw, empty_mesh, submesh, triangle_areas
 
 
@@ -100,8 +108,11 @@ def read_mesh_file(path, labels_file=None):
     groups = read_groups(path)
     if len(groups) >= 2:
         source["segmentation"] = "groups"
-        return [SourcePart(m, path, f"group {name!r}", path.name, [name], name)
-                for name, m in groups], source
+        parts = [SourcePart(m, path, f"group {name!r}", path.name, [name], name, *named)
+                 for name, m, named in groups]
+        if any(p.label is not None for p in parts):
+            source["labels"] = "groups"
+        return parts, source
     mesh = groups[0][1] if groups else empty_mesh()
     check_raw(SourcePart(mesh, path))
     source["segmentation"] = "connected components"
@@ -113,19 +124,22 @@ def read_groups(path) -> list:
 
     Returns
     -------
-    list of (str, trimesh.Trimesh)
-        One entry per scene node, sorted by geometry name, transforms applied,
-        unused vertices dropped.
+    list of (str, trimesh.Trimesh, (str or None, str or None))
+        One entry per scene node, in the file's order (:func:`file_order`),
+        transforms applied, unused vertices dropped, with the part name and
+        label the file gives it (:func:`group_identity`).
     """
     import trimesh
 
-    kw = _OBJ_SPLIT if path.suffix.lower() == ".obj" else {}
+    obj = path.suffix.lower() == ".obj"
     try:
-        scene = trimesh.load_scene(str(path), process=False, **kw)
+        scene = trimesh.load_scene(str(path), process=False, **(_OBJ_SPLIT if obj else {}))
     except Exception as exc:  # trimesh raises many kinds on unreadable input
         raise unreadable(exc, path) from None
+    node_meta = {child: data.get("metadata") or {}
+                 for (_, child), data in scene.graph.transforms.edge_data.items()}
     out = []
-    for name in sorted(scene.geometry):
+    for name in file_order(scene, path if obj else None):
         geom = scene.geometry[name]
         if not isinstance(geom, trimesh.Trimesh):
             continue
@@ -133,8 +147,57 @@ def read_groups(path) -> list:
             transform, _ = scene.graph[node]
             mesh = submesh(np.asarray(geom.vertices), np.asarray(geom.faces))
             mesh.apply_transform(transform)
-            out.append((name if node == name else f"{name}/{node}", mesh))
+            named = group_identity(node, node_meta.get(node, {}), geom)
+            out.append((name if node == name else f"{name}/{node}", mesh, named))
     return out
+
+
+def file_order(scene, obj_path=None) -> list:
+    """The geometry names of a loaded scene in the order of its file.
+
+    A scene file's meshes come in the order it lists them (trimesh keeps it).
+    trimesh gives an OBJ's groups in another order, so for an OBJ
+    (``obj_path``) the names are ordered by where their object / group
+    directives (``o``, ``g``) first appear in the text; names found nowhere
+    follow, sorted.
+    """
+    names = list(scene.geometry)
+    if obj_path is None:
+        return names
+    seen, current = {}, {"o": None, "g": None}
+    text = Path(obj_path).read_text(encoding="utf-8", errors="replace")
+    for match in re.finditer(r"^[ \t]*([og])[ \t]+(.*?)[ \t]*$", text, re.MULTILINE):
+        current[match.group(1)] = match.group(2)
+        key = "_".join(n for n in (current["o"], current["g"]) if n is not None)
+        seen.setdefault(key, len(seen))
+    return sorted(names, key=lambda n: (n not in seen, seen.get(n, 0), n))
+
+
+def group_identity(node: str, extras: dict, geom) -> tuple:
+    """The part name and functionality label a file gives one of its groups / nodes.
+
+    Parameters
+    ----------
+    node : str
+        The node's (or OBJ group's) name.
+    extras : dict
+        The node's ``extras`` (empty for an OBJ).
+    geom : trimesh.Trimesh
+        Its geometry, whose material name may be a label.
+
+    Returns
+    -------
+    (str or None, str or None)
+        The name: ``extras["name"]``, else the node's name, or the node's name
+        less a ``_N`` suffix, where that is one of :data:`fame.vocab.PART_NAMES`;
+        the label: ``extras["label"]``, else the material's name, where that is
+        one of :data:`fame.vocab.LABELS`. ``None`` where the file gives none.
+    """
+    material = getattr(getattr(geom.visual, "material", None), "name", None)
+    names = [extras.get("name"), node, re.sub(r"_\d+$", "", str(node))]
+    name = next((n for n in names if n in PART_NAMES), None)
+    label = next((x for x in (extras.get("label"), material) if x in LABELS), None)
+    return name, label
 
 
 def read_label_file(path, n_faces: int) -> np.ndarray:

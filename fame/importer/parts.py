@@ -38,6 +38,12 @@ class SourcePart:
         Free-text source part words.
     group : str or None
         Source group, body or label of the part.
+    name : str or None
+        The part's name where the source gives one from
+        :data:`fame.vocab.PART_NAMES` (a scene node's extras, a group named so).
+    label : str or None
+        The part's functionality label where the source gives one (a scene
+        node's extras, a material named after a label).
     """
 
     mesh: object
@@ -46,6 +52,8 @@ class SourcePart:
     source_file: str = ""
     words: list = field(default_factory=list)
     group: str | None = None
+    name: str | None = None
+    label: str | None = None
 
     def error(self, message: str) -> FameError:
         """Return a :class:`FameError` about this part."""

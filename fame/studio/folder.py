@@ -23,11 +23,13 @@ UNTAGGED_ID = re.compile(r"gen([1-9][0-9]*)_o[0-9]+")
 
 
 class StudioError(FameError):
-    """A request the studio refuses; ``status`` is its HTTP status (4xx)."""
+    """A request the studio refuses; ``status`` is its HTTP status (4xx). ``link`` is
+    ``(URL, words)`` of a page that says more (a page's answer links to it)."""
 
-    def __init__(self, message: str, status: int = 400):
+    def __init__(self, message: str, status: int = 400, link: tuple | None = None):
         super().__init__(message)
         self.status = status
+        self.link = link
 
 
 class ResultsFolder:
@@ -141,11 +143,17 @@ class ResultsFolder:
         except StudioError:
             entry = None
         if entry is None:
-            where = ""
-            if match and (self.root / "replaced" / f"gen{gen}_{match.group(2)}").is_dir():
-                where = (f" (it belongs to plan {match.group(2)} of generation {gen}, which "
-                         f"another plan replaced: see replaced/gen{gen}_{match.group(2)}/)")
-            raise StudioError(f"no shape {sid!r} in this evolution{where}", 404)
+            name = f"gen{gen}_{match.group(2)}" if match else None
+            if name and (self.root / "replaced" / name).is_dir():
+                by = self.replaced(name)["replaced_by"]
+                which = (f"plan {by['tag']} of generation {by['generation']}" if by
+                         else "another plan")
+                raise StudioError(
+                    f"no shape {sid!r} in this evolution: it belongs to plan {match.group(2)} "
+                    f"of generation {gen}, which {which} replaced (see replaced/{name}/)", 404,
+                    (f"/replaced/{name}", f"the replaced plan {name}"))
+            raise StudioError(f"no shape {sid!r} in this evolution: no plan of it ever had "
+                              "that id", 404)
         return gen, entry
 
     def shape_generation(self, sid: str) -> int:
@@ -197,6 +205,38 @@ class ResultsFolder:
         from .model import shape_glb
 
         return shape_glb(load_shape(self.model_files(sid)[0]))
+
+    # ------------------------------------------------------------------ replaced plans
+    def replaced_plans(self) -> list:
+        """Every replaced plan (:func:`fame.evolution.replaced.listing`)."""
+        from ..evolution.replaced import listing
+
+        return listing(self.root)
+
+    def replaced(self, name: str) -> dict:
+        """One replaced plan by its folder's name (``genN_TAG``); a 404 for any other name
+        (the name is checked against the listing before a path is built from it)."""
+        from ..evolution.replaced import describe
+
+        if not isinstance(name, str) or not ID_PATTERN.fullmatch(name) or not (
+                self.root / "replaced" / name).is_dir():
+            raise StudioError(f"no replaced plan {name!r} in this evolution", 404)
+        return describe(self.root / "replaced" / name)
+
+    def replaced_thumbnail(self, name: str, sid: str) -> Path:
+        """A valid offspring's picture in a replaced plan's ``thumbs/``; a 404 otherwise."""
+        from ..evolution.selections import valid_ids
+
+        self.replaced(name)
+        folder = self.root / "replaced" / name
+        summary = folder / "candidates.json"
+        if not summary.is_file() or sid not in valid_ids(self.read(summary)):
+            raise StudioError(f"{sid!r} is not a valid offspring of the replaced plan {name}",
+                              404)
+        path = folder / "thumbs" / f"{sid}.png"
+        if not path.is_file():
+            raise StudioError(f"the replaced plan {name} has no picture of {sid!r}", 404)
+        return path
 
     def user_file(self, name: str) -> list | None:
         """The entries of a user's file in ``selections/`` (``None`` without one)."""

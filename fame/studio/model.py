@@ -1,48 +1,26 @@
-"""Shapes as binary glTF for the browser's 3D view."""
+"""Shapes as binary glTF for the browser's 3D view: the GLB that ``fame export`` writes
+(:func:`fame.geometry.export.shape_glb`), so the view and the download are one file."""
 
 from __future__ import annotations
 
-import numpy as np
+from ..geometry.export import Z_UP_TO_Y_UP, linear
 
-#: The project's +Z-up, front -Y frame turned into glTF's +Y-up, front +Z frame.
-Z_UP_TO_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
-
-
-def linear(rgb) -> list:
-    """sRGB colour components (0..1) as the linear values glTF's ``baseColorFactor`` holds,
-    so that a viewer's sRGB output shows the sheets' colours."""
-    c = np.asarray(rgb, dtype=np.float64)
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4).tolist()
+__all__ = ["Z_UP_TO_Y_UP", "linear", "shape_glb"]
 
 
 def shape_glb(shape) -> bytes:
-    """A shape as GLB: one mesh node ``part_ID`` per part, coloured by its label.
+    """A shape as GLB: one named mesh node per part, coloured by its label.
 
-    Faces are flat-shaded (vertices are not shared between parts), centred on
-    the floor point under the shape's middle, in glTF's +Y-up frame.
+    The node's ``extras`` hold the part's id (``part``), name and label, which
+    the studio's view reads (``userData.part``); see
+    :func:`fame.geometry.export.shape_glb` for the nodes, the materials and the
+    frame (metres, +Y up, centred on the floor point under the shape's middle).
 
     Raises
     ------
     fame.errors.FameError
         If a part has an unknown label.
     """
-    import trimesh
+    from ..geometry.export import shape_glb as export_glb
 
-    from ..views.render import label_colour
-
-    vertices = np.asarray(shape.vertices, dtype=np.float64) @ Z_UP_TO_Y_UP.T
-    low, high = vertices.min(axis=0), vertices.max(axis=0)
-    vertices = vertices - np.array([(low[0] + high[0]) / 2, low[1], (low[2] + high[2]) / 2])
-    scene = trimesh.Scene()
-    for part in shape.parts:
-        faces = shape.faces[shape.face_part == part.id]
-        if len(faces) == 0:
-            continue
-        used, inverse = np.unique(faces, return_inverse=True)
-        rgba = [*linear(label_colour(part.label)), 1.0]
-        material = trimesh.visual.material.PBRMaterial(
-            baseColorFactor=rgba, metallicFactor=0.0, roughnessFactor=0.8)
-        mesh = trimesh.Trimesh(vertices[used], inverse.reshape(-1, 3), process=False,
-                               visual=trimesh.visual.TextureVisuals(material=material))
-        scene.add_geometry(mesh, node_name=f"part_{part.id}", geom_name=f"part_{part.id}")
-    return scene.export(file_type="glb")
+    return export_glb(shape)

@@ -24,10 +24,39 @@ STOPPING = "Terminating processes on user request"
 RESEND = 2.0
 
 
+#: The evolved union's artefacts a studio run asks for with its generation's.
+EVOLVED = ("ranked.json", "stats.json", "gallery.png", "lineage.png", "audit.json")
+
+
 def generation_targets(results: str, generation: int) -> list:
-    """The files a studio run asks Snakemake for: one generation's pages and pictures."""
-    return [f"{results}/gen{generation}/{name}"
-            for name in ("ranked.json", "selected.json", "gallery.png", "thumbs")]
+    """The files a studio run asks Snakemake for: one generation's pages and pictures, and the
+    evolved union with its audit (:data:`EVOLVED`), so that no shape its gallery shows is left
+    unmeasured on its page (:meth:`Runner.command` says which generations the union holds)."""
+    return [*(f"{results}/gen{generation}/{name}"
+              for name in ("ranked.json", "selected.json", "gallery.png", "thumbs")),
+            *(f"{results}/evolved/{name}" for name in EVOLVED)]
+
+
+def configured_generations(workdir, configfile=None) -> int | None:
+    """``evolution.generations`` of a run's config: the workflow's ``config.yaml`` with
+    ``configfile`` over it, merged as Snakemake merges them (the schema's default where
+    neither sets it); ``None`` where they cannot be read."""
+    import yaml
+    from snakemake.utils import update_config
+
+    from ..schemas import load_schema
+
+    config = {}
+    try:
+        for path in (Path(workdir) / "config.yaml",
+                     None if configfile is None else Path(workdir) / configfile):
+            if path is not None and path.is_file():
+                update_config(config, yaml.safe_load(path.read_text()) or {})
+        given = (config.get("evolution") or {}).get("generations")
+        schema = load_schema("config")["properties"]["evolution"]["properties"]
+        return int(schema["generations"]["default"] if given is None else given)
+    except (OSError, ValueError, TypeError, AttributeError, yaml.YAMLError):
+        return None
 
 
 def _interruptible() -> None:
@@ -78,6 +107,16 @@ class Runner:
         cmd = [sys.executable, "-m", "snakemake", *generation_targets(self.results, generation),
                "--cores", str(self.cores), "--directory", str(self.workdir),
                "--rerun-incomplete"]
+        # The evolved union (and so its audit) holds every generation the config counts,
+        # 1 to G: asked for with generation N <= G, Snakemake also breeds the generations after
+        # N (from the saved picks, else the best ranked), as `snakemake` would, and leaves the
+        # results whole. With N > G the config's union would leave generation N out, Snakemake
+        # would find it up to date and N's shapes would never be measured: the run counts N
+        # generations instead, so that the union and its audit take generation N in (a later
+        # run with the config alone makes the union of its G again).
+        configured = configured_generations(self.workdir, self.configfile)
+        if configured is not None and generation > configured:
+            cmd += ["--config", f"evolution={{generations: {generation}}}"]
         if self.snakefile:
             cmd += ["--snakefile", str(self.snakefile)]
         if self.configfile:  # last: it takes every value that follows

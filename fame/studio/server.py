@@ -20,6 +20,8 @@ STATIC = Path(__file__).parent / "static"
 TEMPLATES = Path(__file__).parent / "templates"
 #: Largest request body accepted (a pick of every shape of a large generation fits many times).
 MAX_BODY = 64 * 1024
+#: URLs that answer JSON or files; every other URL is a page, and answers HTML even to refuse.
+FILE_PREFIXES = ("/api/", "/thumb/", "/static/")
 
 
 def config_schedule(workdir, configfile=None):
@@ -60,6 +62,7 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     from ..evolution.selections import (check_ids, check_labels, pickable, write_constraints,
                                         write_selection)
+    from ..workflow import lock_holder
 
     workdir = Path(workdir).resolve()
     results_path = Path(results) if Path(results).is_absolute() else workdir / results
@@ -72,9 +75,20 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
     app.config.update(folder=folder, runner=runner, MAX_CONTENT_LENGTH=MAX_BODY)
     schedule = config_schedule(workdir, configfile)
 
+    def is_page(path: str) -> bool:
+        """Whether a URL is a page a browser shows (every other answer is JSON or a file)."""
+        return not path.startswith(FILE_PREFIXES)
+
+    def answer(message: str, status: int, link=None):
+        """A refusal: a page that says it for a page's URL, else JSON ``{"error": ...}``."""
+        if is_page(request.path):
+            return render_template("missing.html", message=message, status=status,
+                                   link=link), status
+        return jsonify(error=message), status
+
     @app.errorhandler(StudioError)
     def refused(exc):
-        return jsonify(error=known(str(exc))), exc.status
+        return answer(known(str(exc)), exc.status, exc.link)
 
     def known(message: str) -> str:
         """An error as the user knows its files: relative to the workflow's folder."""
@@ -84,19 +98,19 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     @app.errorhandler(FameError)
     def bad_input(exc):
-        return jsonify(error=known(str(exc))), 400
+        return answer(known(str(exc)), 400)
 
     @app.errorhandler(404)
     def not_found(exc):
-        return jsonify(error=f"no such page: {request.path}"), 404
+        return answer(f"no such page: {request.path}", 404)
 
     @app.errorhandler(405)
     def not_allowed(exc):
-        return jsonify(error=f"{request.method} is not allowed on {request.path}"), 405
+        return answer(f"{request.method} is not allowed on {request.path}", 405)
 
     @app.errorhandler(413)
     def too_large(exc):
-        return jsonify(error=f"the request body is larger than {MAX_BODY // 1024} KB"), 413
+        return answer(f"the request body is larger than {MAX_BODY // 1024} KB", 413)
 
     def revalidated(response, tag: str):
         """A response the browser keeps but asks about again each time (ETag ``tag``)."""
@@ -132,10 +146,33 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
     def lineage_page():
         return render_template("lineage.html")
 
+    @app.get("/replaced")
+    def replaced_list_page():
+        return render_template("replaced.html")
+
+    @app.get("/replaced/<name>")
+    def replaced_page(name):
+        folder.replaced(name)
+        return render_template("replaced.html")
+
     # ------------------------------------------------------------------ API
     @app.get("/api/generations")
     def generations():
-        return jsonify(generations=folder.generations())
+        return jsonify(generations=folder.generations(), replaced=len(folder.replaced_plans()))
+
+    @app.get("/api/replaced")
+    def replaced_list():
+        return jsonify(views.replaced_plans(folder))
+
+    @app.get("/api/replaced/<name>")
+    def replaced(name):
+        return jsonify(views.replaced_plan(folder, name))
+
+    @app.get("/thumb/replaced/<name>/<sid>.png")
+    def replaced_thumbnail(name, sid):
+        path = folder.replaced_thumbnail(name, sid)
+        return revalidated(send_file(path, mimetype="image/png", etag=False, max_age=0,
+                                     conditional=False), folder.version(path))
 
     @app.get("/api/generation/<int:n>")
     def generation(n):
@@ -157,6 +194,28 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
         response.headers["Content-Disposition"] = f"attachment; filename={sid}.glb"
         return revalidated(response, tag)
 
+    @app.get("/api/export/<sid>.<fmt>")
+    def export(sid, fmt):
+        """A shape to download as GLB, OBJ (a zip of the OBJ and its MTL), PLY or STL
+        (:func:`fame.geometry.export.download`)."""
+        from flask import make_response
+
+        from ..geometry.export import FORMATS, download
+        from ..geometry.shape import load_shape
+
+        if f".{fmt}" not in FORMATS:
+            raise StudioError(f"unknown export format {fmt!r}; expected one of "
+                              f"{', '.join(f[1:] for f in FORMATS)}", 404)
+        files = folder.model_files(sid)
+        tag = f"{folder.version(*files)}-{fmt}"
+        if tag in request.if_none_match:
+            return revalidated(make_response("", 304), tag)
+        name, media_type, data = download(load_shape(files[0]), fmt)
+        response = make_response(data)
+        response.mimetype = media_type
+        response.headers["Content-Disposition"] = f"attachment; filename={name}"
+        return revalidated(response, tag)
+
     @app.get("/api/lineage")
     def lineage():
         return jsonify(views.lineage(folder))
@@ -173,12 +232,28 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
         next generation's label constraints; nothing is written unless both are valid."""
         folder.generation_dir(n)
         data = body()
+        running = runner.status()
+        if running["state"] == "running":
+            raise StudioError(
+                f"generation {running['generation']} is running: it breeds from the picks and "
+                "constraints saved when it was asked for and keeps them; save these after it "
+                "ends (the next run then breeds from them)", 409)
+        busy = lock_holder(workdir)
+        if busy:
+            raise StudioError(f"picks are not saved while a run goes on: {busy}", 409)
         ids = data.get("ids")
         try:
             check_ids(ids, n, None, "'ids'")
+            refused = []  # every id that cannot be picked, each with why
             for sid in ids:
-                if folder.shape_generation(sid) != n:
-                    raise StudioError(f"{sid!r} is not a shape of generation {n}")
+                try:
+                    if folder.shape_generation(sid) != n:
+                        refused.append((f"{sid!r} is not a shape of generation {n}", 400))
+                except StudioError as exc:
+                    refused.append((str(exc), exc.status))
+            if refused:
+                raise StudioError("; ".join(m for m, _ in refused),
+                                  max(status for _, status in refused))
             check_ids(ids, n, pickable(n, folder.root), "'ids'")
         except StudioError:
             raise

@@ -165,11 +165,13 @@ def shape(folder: ResultsFolder, sid: str) -> dict:
     info = {"id": sid, "generation": gen, "status": entry["status"],
             "reason": entry.get("reason"), "categories": [], "parts": [], "s_p": None,
             "s_m": None, "theta": None, "scores": [], "relevant": [], "validity": None,
-            "legend": [], "model": None, "lineage": None, "audit": None}
+            "legend": [], "model": None, "lineage": None, "audit": None,
+            "audit_note": None}
     if path is None:  # dropped before it was composed: the plan's move is all there is
         info["lineage"] = {"generation": gen, "parents": [entry["target"], entry["partner"]],
                            "operation": entry["move"]["operation"], "steps": [],
                            "parent_parts": {}}
+        info["audit_note"] = unaudited(folder, sid, gen, entry)
         return info
     shape = load_shape(path)
     names = {p.id: p.name for p in shape.parts}
@@ -188,13 +190,13 @@ def shape(folder: ResultsFolder, sid: str) -> dict:
         info.update(s_p=scores.get("s_p"), s_m=scores.get("s_m"), theta=scores.get("theta"),
                     scores=rows, relevant=sorted(r["category"] for r in rows if r["counted"]))
     info["audit"] = audited(folder, sid)
+    info["audit_note"] = None if info["audit"] else unaudited(folder, sid, gen, entry)
     return info
 
 
-def audited(folder: ResultsFolder, sid: str) -> dict | None:
-    """What ``fame audit`` measured of a shape (``evolved/audit.json``), in words per check;
-    ``None`` where the audit has not measured it (it measures the shapes shown first) or
-    measured another union than today's ``evolved/ranked.json``."""
+def _current_audit(folder: ResultsFolder) -> dict | None:
+    """``evolved/audit.json`` where it measured today's ``evolved/ranked.json``, else
+    ``None`` (none made yet, or it measured another union)."""
     import hashlib
 
     path, ranked = folder.root / "evolved" / "audit.json", folder.root / "evolved" / "ranked.json"
@@ -203,6 +205,52 @@ def audited(folder: ResultsFolder, sid: str) -> dict | None:
     data = folder.read(path)
     if data.get("ranked") != hashlib.sha256(ranked.read_bytes()).hexdigest():
         return None  # it measured another union than today's
+    return data
+
+
+def unaudited(folder: ResultsFolder, sid: str, gen: int, entry: dict) -> str:
+    """Why the audit (``evolved/audit.json``, made by every run: rule ``audit``) has no
+    measures of a shape, in words: none made yet, made for another union, or the shape is
+    not among those the evolved gallery shows first, and why."""
+    data = _current_audit(folder)
+    if data is None:
+        made = (folder.root / "evolved" / "audit.json").is_file()
+        return ("Not measured yet: evolved/audit.json measured an earlier evolved union; the "
+                "next run of the workflow measures this one." if made else
+                "Not measured yet: every run of the workflow measures the shapes the evolved "
+                "gallery shows first (evolved/audit.json); this folder has no audit yet.")
+    union = [e["id"] for e in folder.read(folder.root / "evolved" / "ranked.json")["shapes"]]
+    if sid in union:
+        n = data["shown"]
+        return (f"Not measured: the audit measures the {n} shape{'s' * (n != 1)} the evolved "
+                f"gallery shows first, and this one is #{union.index(sid) + 1} of the "
+                f"{len(union)} of the evolved union.")
+    stats_path = folder.root / "evolved" / "stats.json"
+    stats = folder.read(stats_path) if stats_path.is_file() else {}
+    counted = [g["generation"] for g in stats.get("generations", [])]
+    twin = stats.get("clones", {}).get(sid)
+    why = ("it is an initial parent" if entry["status"] == "parent" else
+           "it was dropped" if entry["status"] == "dropped" else
+           f"it was set aside as a clone of {entry['clone_of']}" if entry.get("clone_of") else
+           "its generation's diversity selection left it out"
+           if entry["status"] == "not_diverse" else
+           f"the union leaves it out as a clone of {twin['clone_of']}" if twin else
+           f"the union holds generations {counted[0]} to {counted[-1]}, those of the run that "
+           "made it" if counted and gen not in counted else
+           "the same parts from the same sources came in an earlier generation, where the "
+           "union counts them")
+    return ("Not measured: the audit measures the shapes the evolved gallery shows first, and "
+            f"this one is not in the evolved union: {why}.")
+
+
+def audited(folder: ResultsFolder, sid: str) -> dict | None:
+    """What the audit measured of a shape (``evolved/audit.json``), in words per check;
+    ``None`` where the audit has not measured it (it measures the shapes shown first) or
+    measured another union than today's ``evolved/ranked.json`` (:func:`unaudited` says
+    which)."""
+    data = _current_audit(folder)
+    if data is None:
+        return None
     m = next((x for x in data["shapes"] if x["id"] == sid), None)
     if m is None:
         return None
@@ -243,3 +291,58 @@ def lineage(folder: ResultsFolder) -> dict:
             edges += [{"from": p, "to": e["id"]} for p in e["parents"]]
     known = {x["id"] for x in nodes}
     return {"nodes": nodes, "edges": [e for e in edges if e["from"] in known]}
+
+
+def _plan_link(folder: ResultsFolder, generation: int, tag: str) -> str | None:
+    """The page of plan ``tag`` of a generation: its generation's page while it is the current
+    plan, its replaced plan's page once replaced, else ``None``."""
+    from ..evolution.plans import marker
+
+    held = marker(folder.root / f"gen{generation}") or {}
+    if held.get("tag") == tag and generation in folder.generations():
+        return f"/generation/{generation}"
+    if (folder.root / "replaced" / f"gen{generation}_{tag}").is_dir():
+        return f"/replaced/gen{generation}_{tag}"
+    return None
+
+
+def replaced_plans(folder: ResultsFolder) -> dict:
+    """The page of every replaced plan: one row each (:func:`fame.evolution.replaced.describe`)
+    with the page of the plan that replaced it."""
+    plans = folder.replaced_plans()
+    for e in plans:
+        by = e["replaced_by"]
+        e["replaced_by_page"] = _plan_link(folder, by["generation"], by["tag"]) if by else None
+    return {"plans": plans}
+
+
+def replaced_plan(folder: ResultsFolder, name: str) -> dict:
+    """A replaced plan's page, read only: what replaced it and when, the picks and constraints
+    it was bred from, its valid offspring (ranked first) with their pictures, and the command
+    that brings it back."""
+    from ..evolution.selections import VALID
+
+    entry = folder.replaced(name)
+    base = folder.root / "replaced" / name
+    by = entry["replaced_by"]
+    entry["replaced_by_page"] = _plan_link(folder, by["generation"], by["tag"]) if by else None
+    offspring = []
+    if (base / "candidates.json").is_file():
+        summary = folder.read(base / "candidates.json")
+        ranked = ({e["id"]: e for e in folder.read(base / "ranked.json")["shapes"]}
+                  if (base / "ranked.json").is_file() else {})
+        for c in summary["shapes"]:
+            if c["status"] not in VALID:
+                continue
+            png = base / "thumbs" / f"{c['id']}.png"
+            offspring.append({
+                "id": c["id"], "rank": ranked.get(c["id"], {}).get("rank"),
+                "s_p": c.get("s_p"), "s_m": c.get("s_m"), "labels": c.get("labels", []),
+                "parents": c.get("parents", []), "operation": c.get("operation"),
+                "thumbnail": (f"/thumb/replaced/{name}/{c['id']}.png?v={folder.version(png)}"
+                              if png.is_file() else None)})
+        offspring.sort(key=lambda e: (e["rank"] or 10**9, e["id"]))
+        entry["statuses"] = summary.get("statuses", {})
+    entry["offspring"] = offspring
+    entry["restore"] = f"fame replaced restore {name}"
+    return entry

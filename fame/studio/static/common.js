@@ -38,10 +38,14 @@ export function legend(entries) {
 }
 
 export async function nav(current) {
-  const { generations } = await getJSON("/api/generations");
+  const { generations, replaced } = await getJSON("/api/generations");
   const links = generations.map((n) =>
     el("a", { href: `/generation/${n}`, class: current === n ? "current" : null }, `G${n}`));
   links.push(el("a", { href: "/lineage", class: current === "lineage" ? "current" : null }, "lineage"));
+  if (replaced) {
+    links.push(el("a", { href: "/replaced", class: current === "replaced" ? "current" : null },
+      `replaced plans (${replaced})`));
+  }
   document.querySelector("header nav").replaceChildren(...links);
   return generations;
 }

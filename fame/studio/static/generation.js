@@ -13,7 +13,9 @@ function card(e, picked) {
                   : el("div", { class: "noimg" }, "no thumbnail")),
     el("div", {}, el("a", { class: "id", href: `/shape/${e.id}` }, e.id),
        e.rank ? ` #${e.rank}` : e.status === "not_diverse" ? " (not diverse)" : ""),
-    e.s_p !== null ? el("div", {}, `s_p ${fmt(e.s_p)} · s_m ${e.s_m}`) : null,
+    e.s_p !== null ? el("div", { title: "s_p: the best score, s_m: the number of scores at " +
+      "or above θ, among the categories of the shape's parents" },
+      `s_p ${fmt(e.s_p)} · s_m ${e.s_m}`) : null,
     el("div", { class: "note" }, (e.categories || []).join(", ")),
     el("div", { class: "chips" }, e.labels.map((x) => {
       const lab = view.labels.find((l) => l.name === x);

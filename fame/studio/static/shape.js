@@ -98,11 +98,12 @@ function scoreRows(info) {
   }
 }
 
-function showAudit(audit) {
+function showAudit(info) {
+  const audit = info.audit;
   document.getElementById("audit-note").textContent = audit
-    ? `fame audit measured it as shown #${audit.rank} of the evolved gallery: ` +
-      (audit.pass ? "it passes every check." : "it fails the checks marked ✗.")
-    : "Not measured: fame audit RESULTS measures the shapes the evolved gallery shows first.";
+    ? `The audit (evolved/audit.json) measured it as shown #${audit.rank} of the evolved ` +
+      "gallery: " + (audit.pass ? "it passes every check." : "it fails the checks marked ✗.")
+    : info.audit_note;
   document.querySelector("#audit tbody").replaceChildren(...(audit ? audit.checks : []).map((c) =>
     el("tr", { class: c.pass ? null : "failed", "data-check": c.check },
       el("td", {}, c.pass ? "✓" : "✗"), el("td", {}, c.check.replace("_", " ")),
@@ -136,11 +137,14 @@ async function main() {
     document.getElementById("legend").replaceChildren(legend(info.legend));
     const download = document.getElementById("download");
     download.hidden = !info.model;
-    if (info.model) download.href = info.model;
+    for (const a of download.querySelectorAll("a[data-format]")) {  // /api/export/ID.FORMAT
+      if (info.model) a.href = `/api/export/${encodeURIComponent(sid)}.${a.dataset.format}`;
+      else a.removeAttribute("href");  // never composed: nothing to download
+    }
     scoreRows(info);
     document.getElementById("scores").hidden = !info.scores.length;
     document.getElementById("scores-note").textContent = scoresNote(info);
-    showAudit(info.audit);
+    showAudit(info);
     document.getElementById("lineage").replaceChildren(lineage(info));
     document.querySelector("#parts tbody").replaceChildren(...info.parts.map((p) => el("tr", {},
       el("td", {}, p.id), el("td", {}, p.name),
@@ -153,7 +157,7 @@ async function main() {
           o.material = o.material.clone();
           o.material.side = THREE.DoubleSide;
           o.material.flatShading = true;
-          parts.set(Number(o.name.replace("part_", "")), o);
+          parts.set(Number(o.userData.part), o);  // the part id, from the node's extras
         }
       });
       scene.add(gltf.scene);

@@ -1,0 +1,13 @@
+"""Snakemake adapter: ``fame audit`` of the evolved union, the shapes its gallery shows first
+measured on their meshes (``evolved/audit.json``)."""
+from fame.workflow import run
+
+
+def job(smk, log):
+    from fame.evolution.audit import summary_line, write_audit
+
+    data = write_audit(smk.params.results, smk.output[0], smk.params.shown, log)
+    log(summary_line(data))
+
+
+run(snakemake, job)  # noqa: F821
