@@ -129,6 +129,9 @@ def test_a_studio_run_asks_for_the_union_and_its_audit_with_its_generation(tmp_p
         assert {f"results/gen{gen}/ranked.json", "results/evolved/ranked.json",
                 "results/evolved/gallery.png", "results/evolved/audit.json"} <= set(cmd)
     assert "--config" not in within  # the config's union: generations 1 and 2
+    with_file_first = Runner(tmp_path, "results", tmp_path / "studio", configfile="more.yaml")
+    assert {"results/gen2/thumbs", "results/gen3/thumbs"} <= set(with_file_first.command(2))
+    assert "results/gen1/thumbs" not in with_file_first.command(2)  # bred again: 2 and 3
     assert beyond[beyond.index("--config") + 1] == "evolution={generations: 3}"
     with_file = Runner(tmp_path, "results", tmp_path / "studio", configfile="more.yaml")
     assert "--config" not in with_file.command(3)

@@ -179,6 +179,9 @@ def replace_and_restore(workdir, ranked_plan, pick):
         if "lock" in message:
             lock.write_text("")
         out = fame_cli(workdir, *restore[:2], bad, *restore[2:])
+        if "lock" in message:  # nor are picks saved while a run holds the lock
+            picked = fame_cli(workdir, "select", "1", *pick)
+            assert picked.returncode == 1 and "keeps the picks it started with" in picked.stderr
         lock.unlink(missing_ok=True)
         assert out.returncode == 1 and message in out.stderr, out.stderr
     assert mtimes(res) == before  # refused: nothing moved

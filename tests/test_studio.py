@@ -562,6 +562,12 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         assert f"{url}/replaced/gen2_{old['tag']}" in pages and f"{url}/lineage" in pages
         shown = {p.rsplit("/", 1)[1] for p in pages if "/shape/" in p}
         assert set(valid_ids(project, 2)) | {gone} <= shown
+        # a save naming ids of the replaced plan is refused, naming every one of them
+        replaced = [c["id"] for c in old["shapes"] if c["status"] in ("ranked", "not_diverse")]
+        refused = app.test_client().post("/api/generation/2/selection", json={"ids": replaced[:2]})
+        assert refused.status_code == 404
+        assert all(f"{i!r}" in refused.get_json()["error"] for i in replaced[:2])
+        assert "which plan" in refused.get_json()["error"]
     with capsys.disabled():
         print(f"\nstudio in Chromium: generation page ({len(want)} picked of "
               f"{len(valid_ids(project))}) ready in {ms:.0f} ms, shape page {shape_ms:.0f} ms, "

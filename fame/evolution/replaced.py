@@ -33,6 +33,8 @@ from .plans import KEPT_PLAN, RECORD, REPLACED, keep_plan, marker, set_aside
 #: record of each); the rest of the folder is written by the offspring jobs beside them.
 JOB_OUTPUTS = ("crossover.json", "candidates.json", "diverse.json", "ranked.json",
                "selected.json", "gallery.png", "thumbs")
+#: The workflow's rules that make ``evolved/`` (the union and its audit), rebuilt on a restore.
+UNION_RULES = ("evolved", "audit")
 #: The order in which the workflow makes a generation's files (the file times follow it).
 STAGES = (("plan.json", "crossover.json"), ("shards", "offspring", "rejected", "scores", "lfd",
                                             "records"),
@@ -162,9 +164,10 @@ def _bred_from(results, entry: dict, selections) -> dict:
     return data
 
 
-def _write_user_files(group: list, selections, log) -> list:
+def _write_user_files(group: list, selections, recorded: dict, log) -> list:
     """The picks and constraints files each restored generation was bred from; a picks file
-    the restore must remove or overwrite and that no plan recorded is kept beside it as
+    the restore must remove or overwrite and that no plan recorded (``recorded``: generation
+    -> the ids the plan set aside was bred from) is kept beside it as
     ``genN.txt.before-restore``. Returns the files written."""
     from .selections import constraints_path, listed, write_constraints
 
@@ -176,7 +179,7 @@ def _write_user_files(group: list, selections, log) -> list:
         wanted = entry["selected"] if entry["selected_by"] == "user" else None
         if pick.is_file():
             there = [x for _, x in listed(pick, "selection")]
-            if there != wanted:
+            if there not in (wanted, recorded.get(n)):
                 keep = pick.with_name(pick.name + ".before-restore")
                 keep.write_bytes(pick.read_bytes())
                 log(f"kept the picks that were in {pick.name} as {keep.name}")
@@ -279,6 +282,11 @@ def restore(name: str, results="results", selections="selections", workdir=".",
     with contextlib.chdir(workdir):  # its paths as the workflow names them
         bred_from = _bred_from(configured_results, entry, configured)  # checked before moving
     n = entry["generation"]
+    recorded = {}  # whom the plans set aside were bred from: their picks need no copy
+    for e in group:
+        plan = results / f"gen{e['generation']}" / "crossover.json"
+        if plan.is_file():
+            recorded[e["generation"]] = read_json(plan).get("selected")
     moved = []
     if (results / f"gen{n}").is_dir():
         moved = set_aside(results / f"gen{n}", {"generation": n, "tag": entry["tag"]}, log)
@@ -293,7 +301,7 @@ def restore(name: str, results="results", selections="selections", workdir=".",
         keep_plan(target / "crossover.json")
         restored.append(target)
         log(f"restored {REPLACED}/{e['name']}/ as gen{e['generation']}/")
-    written = _write_user_files(group, selections, log)
+    written = _write_user_files(group, selections, recorded, log)
     prev = results / f"gen{n - 1}" / "selected.json"
     validate(bred_from, "selected", prev)
     write_json(prev, bred_from)
@@ -304,7 +312,7 @@ def restore(name: str, results="results", selections="selections", workdir=".",
     named = [str(f.relative_to(workdir)) if f.is_relative_to(workdir) else str(f)
              for f in outputs]
     _snakemake(workdir, ["--cleanup-metadata", *named], snakemake_args, cores)
-    _snakemake(workdir, ["evolved"], snakemake_args, cores)
+    _snakemake(workdir, list(UNION_RULES), snakemake_args, cores)
     log(f"rebuilt {results.name}/evolved/")
     return {"restored": [d.name for d in restored], "set_aside": moved,
             "written": [str(p) for p in written]}

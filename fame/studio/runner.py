@@ -28,11 +28,13 @@ RESEND = 2.0
 EVOLVED = ("ranked.json", "stats.json", "gallery.png", "lineage.png", "audit.json")
 
 
-def generation_targets(results: str, generation: int) -> list:
-    """The files a studio run asks Snakemake for: one generation's pages and pictures, and the
-    evolved union with its audit (:data:`EVOLVED`), so that no shape its gallery shows is left
-    unmeasured on its page (:meth:`Runner.command` says which generations the union holds)."""
-    return [*(f"{results}/gen{generation}/{name}"
+def generation_targets(results: str, generation: int, last: int | None = None) -> list:
+    """The files a studio run asks Snakemake for: the pages and pictures of generation
+    ``generation`` and of every later one up to ``last`` (the union's last generation, which
+    the run breeds again too), and the evolved union with its audit (:data:`EVOLVED`), so that
+    no shape its gallery shows is left unmeasured on its page (:meth:`Runner.command` says
+    which generations the union holds)."""
+    return [*(f"{results}/gen{n}/{name}" for n in range(generation, max(generation, last or 0) + 1)
               for name in ("ranked.json", "selected.json", "gallery.png", "thumbs")),
             *(f"{results}/evolved/{name}" for name in EVOLVED)]
 
@@ -104,7 +106,9 @@ class Runner:
         # --rerun-incomplete: a run stopped half-way leaves Snakemake's marks of incomplete
         # files, which the next run remakes (artefacts are written atomically, so nothing
         # half-written is ever taken as finished)
-        cmd = [sys.executable, "-m", "snakemake", *generation_targets(self.results, generation),
+        configured = configured_generations(self.workdir, self.configfile)
+        cmd = [sys.executable, "-m", "snakemake",
+               *generation_targets(self.results, generation, configured),
                "--cores", str(self.cores), "--directory", str(self.workdir),
                "--rerun-incomplete"]
         # The evolved union (and so its audit) holds every generation the config counts,
@@ -113,8 +117,8 @@ class Runner:
         # results whole. With N > G the config's union would leave generation N out, Snakemake
         # would find it up to date and N's shapes would never be measured: the run counts N
         # generations instead, so that the union and its audit take generation N in (a later
-        # run with the config alone makes the union of its G again).
-        configured = configured_generations(self.workdir, self.configfile)
+        # run with the config alone makes the union of its G again). The pages and pictures
+        # of N to G are asked for too, so that each generation bred again has its thumbnails.
         if configured is not None and generation > configured:
             cmd += ["--config", f"evolution={{generations: {generation}}}"]
         if self.snakefile:

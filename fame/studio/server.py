@@ -74,6 +74,12 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
                 template_folder=str(TEMPLATES))
     app.config.update(folder=folder, runner=runner, MAX_CONTENT_LENGTH=MAX_BODY)
     schedule = config_schedule(workdir, configfile)
+    # the options of `fame replaced restore` for this evolution, as the user would type them
+    restore_options = "".join(
+        f" --{flag} {value}" for flag, value, default in (
+            ("results", results, "results"), ("selections", selections, "selections"),
+            ("snakefile", snakefile, None), ("configfile", configfile, None))
+        if value is not None and str(value) != default)
 
     def is_page(path: str) -> bool:
         """Whether a URL is a page a browser shows (every other answer is JSON or a file)."""
@@ -166,7 +172,7 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
 
     @app.get("/api/replaced/<name>")
     def replaced(name):
-        return jsonify(views.replaced_plan(folder, name))
+        return jsonify(views.replaced_plan(folder, name, restore_options))
 
     @app.get("/thumb/replaced/<name>/<sid>.png")
     def replaced_thumbnail(name, sid):

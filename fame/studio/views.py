@@ -316,10 +316,10 @@ def replaced_plans(folder: ResultsFolder) -> dict:
     return {"plans": plans}
 
 
-def replaced_plan(folder: ResultsFolder, name: str) -> dict:
+def replaced_plan(folder: ResultsFolder, name: str, options: str = "") -> dict:
     """A replaced plan's page, read only: what replaced it and when, the picks and constraints
-    it was bred from, its valid offspring (ranked first) with their pictures, and the command
-    that brings it back."""
+    it was bred from, its valid offspring (``shapes``, ranked first) with their pictures, and
+    the command that brings it back (with ``options``, this evolution's folders and files)."""
     from ..evolution.selections import VALID
 
     entry = folder.replaced(name)
@@ -343,6 +343,6 @@ def replaced_plan(folder: ResultsFolder, name: str) -> dict:
                               if png.is_file() else None)})
         offspring.sort(key=lambda e: (e["rank"] or 10**9, e["id"]))
         entry["statuses"] = summary.get("statuses", {})
-    entry["offspring"] = offspring
-    entry["restore"] = f"fame replaced restore {name}"
+    entry["shapes"] = offspring
+    entry["restore"] = f"fame replaced restore {name}{options}"
     return entry

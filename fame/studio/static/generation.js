@@ -143,7 +143,10 @@ async function main() {
   } catch (err) { showError(err); }
 }
 
-document.getElementById("save").addEventListener("click", () => save().catch(showError));
+document.getElementById("save").addEventListener("click", () => save().catch((err) => {
+  showError(err);  // at the top of the page, and beside the button that was clicked
+  document.getElementById("saved").textContent = `not saved: ${err.message || err}`;
+}));
 document.getElementById("run").addEventListener("click", () => run().catch((err) => {
   document.getElementById("run").disabled = false;
   showError(err);

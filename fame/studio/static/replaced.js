@@ -55,14 +55,14 @@ async function main() {
         `${e.replaced_at || "at an unknown time"} by `, by(e), ". It was bred from ",
         ...plansOf(e.selected), e.selected_by ? ` (${e.selected_by})` : "",
         `, constraints ${(e.constraints || []).join(", ") || "none"}. ` +
-        `Its ${e.offspring.length} valid offspring are below, best ranked first; none can be picked ` +
+        `Its ${e.shapes.length} valid offspring are below, best ranked first; none can be picked ` +
         (e.whole ? "until it is restored:" : "(it is not whole: it cannot be restored)."));
       const restore = document.getElementById("restore");
       restore.hidden = !e.whole;
       restore.textContent = e.restore;
       table.hidden = false;
       table.querySelector("tbody").replaceChildren(row(e));
-      document.getElementById("grid").replaceChildren(...e.offspring.map(card));
+      document.getElementById("grid").replaceChildren(...e.shapes.map(card));
     }
     window.studioReady = performance.now();
   } catch (err) { showError(err); }
