@@ -382,6 +382,15 @@ def run_from_page(web, during=None):
     return seen
 
 
+def missing_page(d, link):
+    """Open a page that says what is not there (a 4xx answered as HTML); the words it says."""
+    from selenium.webdriver.common.by import By
+
+    d.get(link)
+    wait_for(lambda: d.find_elements(By.ID, "missing-message"))
+    return d.find_element(By.ID, "missing-message").text
+
+
 def crawl(web, url):
     """Follow every link of the studio from its home page: each page is fetched (it must answer
     HTML with 200) and opened in the browser (links are drawn by its scripts), each file link
@@ -544,16 +553,15 @@ def test_pages_in_headless_chromium_pick_two_and_run(project, tmp_path, capsys):
         assert "was dropped" in d.find_element(By.ID, "status").text
         web.screenshot(tmp_path / "dropped.png")
         stale = old["shapes"][0]["id"]  # an id of the replaced plan
-        d.get(f"{url}/shape/{stale}")
-        assert f"which plan {new['tag']} of generation 2 replaced" in d.page_source
+        assert f"which plan {new['tag']} of generation 2 replaced" in missing_page(
+            d, f"{url}/shape/{stale}")
         d.find_element(By.ID, "missing-link").click()
         wait_for(lambda: d.execute_script("return window.studioReady || null"))
         assert f"Replaced plan gen2_{old['tag']}" in d.find_element(By.ID, "replaced-title").text
         cards = d.find_elements(By.CSS_SELECTOR, "#grid .card")
         assert len(cards) == sum(c["status"] in ("ranked", "not_diverse") for c in old["shapes"])
         assert f"fame replaced restore gen2_{old['tag']}" in d.find_element(By.ID, "restore").text
-        d.get(f"{url}/shape/gen2_000000_o0001")
-        assert "no plan of it ever had that id" in d.find_element(By.ID, "missing-message").text
+        assert "no plan of it ever had that id" in missing_page(d, f"{url}/shape/gen2_000000_o0001")
 
         began = time.time()
         pages, files, broken = crawl(web, url)
