@@ -287,11 +287,8 @@ def restore(name: str, results="results", selections="selections", workdir=".",
         plan = results / f"gen{e['generation']}" / "crossover.json"
         if plan.is_file():
             recorded[e["generation"]] = read_json(plan).get("selected")
-    moved = []
-    if (results / f"gen{n}").is_dir():
-        moved = set_aside(results / f"gen{n}", {"generation": n, "tag": entry["tag"]}, log)
-    elif (results / "evolved").is_dir():
-        set_aside(results / f"gen{n}", {"generation": n, "tag": entry["tag"]}, log)
+    # the plans in their place (none where generation N is gone) and evolved/ move aside
+    moved = set_aside(results / f"gen{n}", {"generation": n, "tag": entry["tag"]}, log)
     restored = []
     for e in group:
         target = results / f"gen{e['generation']}"

@@ -250,16 +250,16 @@ def create_app(results="results", selections="selections", workdir=".", snakefil
         ids = data.get("ids")
         try:
             check_ids(ids, n, None, "'ids'")
-            refused = []  # every id that cannot be picked, each with why
+            unpickable = []  # every id that cannot be picked, each with why
             for sid in ids:
                 try:
                     if folder.shape_generation(sid) != n:
-                        refused.append((f"{sid!r} is not a shape of generation {n}", 400))
+                        unpickable.append((f"{sid!r} is not a shape of generation {n}", 400))
                 except StudioError as exc:
-                    refused.append((str(exc), exc.status))
-            if refused:
-                raise StudioError("; ".join(m for m, _ in refused),
-                                  max(status for _, status in refused))
+                    unpickable.append((str(exc), exc.status))
+            if unpickable:
+                raise StudioError("; ".join(m for m, _ in unpickable),
+                                  max(status for _, status in unpickable))
             check_ids(ids, n, pickable(n, folder.root), "'ids'")
         except StudioError:
             raise
