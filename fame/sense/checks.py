@@ -14,7 +14,7 @@ from .base import View
 
 #: The checks, in the order they are run and reported.
 ORDER = ("crossing", "floor_part", "dangling_support", "doubled_structure", "two_objects",
-         "unsupported_board",
+         "unsupported_board", "loose_end", "standing_on_board",
          "idle_part", "seated_adult", "lying_adult", "knee_space", "placement_room",
          "compartment_reach", "cart_handle", "wheels_on_ground", "loaded_stability",
          "arrangement", "meeting")
@@ -41,12 +41,13 @@ def geometric(shape, graph=None, sources=None, solids=None, stop: bool = False) 
     -------
     list of Finding
     """
-    from . import crossing, jobs, spaces, structure
+    from . import crossing, ends, jobs, spaces, structure
 
     view = View(shape, graph, sources)
     solids = {} if solids is None else solids
     out = []
     for run in (lambda: crossing.check(view, solids), lambda: structure.check(view),
+                lambda: ends.check(view),
                 lambda: [jobs.check(view)], lambda: spaces.spaces(shape, solids)):
         found = run()
         out += found

@@ -7,7 +7,8 @@
   that box is deeper, along its thinnest side, than :data:`DEPTH` metres and two voxels
   (a contact is a film, a crossing a slab), or when one part runs out of the other on
   two opposite sides (a thin post through a seat slab, whatever the share of its
-  volume inside).
+  volume inside). A container (a ``storage`` part: a wire basket, a drawer) is taken
+  as its convex hull, so a leg through a basket's open wires crosses it.
 * ``floor_part``: a part on the floor (its bottom within :data:`NEAR_FLOOR` metres of
   it) that did not stand on the floor in its original shape (a board or a basket left there by an insertion), unless it is meant to
   (:data:`~fame.sense.base.GROUND_LABELS`: legs, wheels, runners, bases).
@@ -34,13 +35,21 @@ NEAR_FLOOR = 0.03
 VOXELS = 64
 
 
+def _key(view: View, pid: int):
+    """Where part ``pid``'s solid is kept: a container (``storage``: a basket, a drawer) is
+    its convex hull, so that what passes through its open wires or its mouth crosses it."""
+    return ("hull", pid) if view.label(pid) == "storage" else pid
+
+
 def _solids(view: View, solids, ids):
     from ..geometry.solids import Solid
 
     pitch = float(np.ptp(view.shape.vertices, axis=0).max()) / VOXELS
     for pid in ids:
-        if pid not in solids:
-            solids[pid] = Solid(view.shape.part_mesh(pid), pitch)
+        key = _key(view, pid)
+        if key not in solids:
+            mesh = view.shape.part_mesh(pid)
+            solids[key] = Solid(mesh.convex_hull if key != pid else mesh, pitch)
     return pitch
 
 
@@ -59,8 +68,9 @@ def _through(view: View, a: int, b: int, depth: float) -> bool:
 def _cross(view: View, solids: dict, a: int, b: int, floor: float):
     """How parts ``a`` and ``b`` of a shape cross (``(depth, "through" or "into")``), or
     ``None`` where they only touch (see the module doc)."""
-    pa, pb = solids[a].points, solids[b].points
-    inside = np.concatenate([pa[solids[b].contains(pa)], pb[solids[a].contains(pb)]])
+    sa, sb = solids[_key(view, a)], solids[_key(view, b)]
+    pa, pb = sa.points, sb.points
+    inside = np.concatenate([pa[sb.contains(pa)], pb[sa.contains(pb)]])
     if len(inside) < 3:
         return None
     depth = float(np.min(np.ptp(inside, axis=0)))

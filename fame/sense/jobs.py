@@ -14,6 +14,10 @@ An *accessory* is spared: a part that touched one part in its original shape too
 (a pillow on a mattress, a basket's rim, a stroller's canopy, a stool's footrest)
 and still touches a part of that same shape. Such a part was designed to hang off its
 host; a part that joined two parts in its source and now joins one has lost its job.
+A *push handle* (a ``grasping`` part whose original shape rolls: some of its
+``rolling`` parts on the floor) has a job only where the offspring rolls too: on a
+shape without wheels on the floor it is idle (a cart's handle frame left over a
+table, or inside a console).
 On the library (seeds 1, 2 and 7, every category) no part is idle.
 """
 
@@ -38,11 +42,30 @@ def accessory(view: View, pid: int, neighbours) -> bool:
     return sp in source.graph and source.graph.degree(sp) <= 1
 
 
+def rolls(view: View) -> bool:
+    """Whether a shape rolls: some of its ``rolling`` parts stand on the floor."""
+    return any(view.label(p) == "rolling" for p in view.grounded)
+
+
+def push_handles(view: View) -> list:
+    """The push handles with nothing to push (see the module doc)."""
+    if rolls(view):
+        return []
+    out = []
+    for pid in view.part:
+        source = view.source_view(view.origins[pid])
+        if view.label(pid) == "grasping" and source is not None and source is not view \
+                and rolls(source):
+            out.append(pid)
+    return out
+
+
 def idle_parts(view: View) -> list:
     """The parts of a shape with no job, in the order they were found (see the module doc)."""
     g = view.graph.copy()
-    functional = {p for p in g if view.label(p) in FUNCTIONAL}
-    idle = []
+    idle = push_handles(view)
+    functional = {p for p in g if view.label(p) in FUNCTIONAL and p not in idle}
+    g.remove_nodes_from(idle)
     while True:
         loose = sorted(p for p in g if p not in functional and p not in view.grounded
                        and g.degree(p) <= 1 and not accessory(view, p, list(g[p])))
