@@ -15,7 +15,8 @@ The checks:
   (``loose_end``, ``standing_on_board``);
 * :mod:`fame.sense.jobs`: every part has a job (``idle_part``);
 * :mod:`fame.sense.structure`: one support structure per piece
-  (``doubled_structure``, ``two_objects``, ``unsupported_board``);
+  (``doubled_structure``, ``two_objects``, ``unsupported_board``,
+  ``overhanging_board``);
 * :mod:`fame.sense.spaces`: people-sized spaces for every function, in metres,
   and stability in use;
 * :mod:`fame.sense.crossing`: nothing passes through anything, and only parts

@@ -14,7 +14,7 @@ from .base import View
 
 #: The checks, in the order they are run and reported.
 ORDER = ("crossing", "floor_part", "dangling_support", "doubled_structure", "two_objects",
-         "unsupported_board", "loose_end", "standing_on_board",
+         "unsupported_board", "overhanging_board", "loose_end", "standing_on_board",
          "idle_part", "seated_adult", "lying_adult", "knee_space", "placement_room",
          "compartment_reach", "cart_handle", "wheels_on_ground", "loaded_stability",
          "arrangement", "meeting")

@@ -101,7 +101,7 @@ def on_boards(view: View) -> list:
             continue
         pts = _points(view, pid)
         under = _met(view, pid, pts[pts[:, 2] <= lo[2] + view.gap]) - {"floor"}
-        under = {q for q in under if view.boxes[q][0][2] < lo[2] - view.gap / 2}
+        under = {q for q in under if abs(view.boxes[q][1][2] - lo[2]) <= view.gap}  # tops
         if under and all(view.label(q) in FUNCTIONAL and view.origins[q] != view.origins[pid]
                          for q in under):
             out.append((pid, sorted(under)))

@@ -21,7 +21,12 @@ parts and is not a line. Two checks:
   footprints where they meet it must surround the middle of its footprint. A board
   touching one leg at a corner, or hanging under another board, is carried by nothing.
 
-A shape of one origin (every parent) passes the first two.
+* ``overhanging_board``: a board off the floor reaches past what carries it (the
+  parts under or beside it, as above) on some side by :data:`OVERHANG` metres and
+  :data:`OVERHANG_SHARE` of its side more than it did in its original shape: a desk's
+  top twice as deep as the shelf frame it lies on, a seat sticking out past its legs.
+
+A shape of one origin (every parent) passes the first two, and its boards the last two.
 """
 
 from __future__ import annotations
@@ -42,6 +47,11 @@ BOX_OVERLAP = 0.3
 GRID = 48
 #: A part is a board where its height is under this share of its smaller horizontal side.
 SLAB = 0.3
+#: A board overhangs where it reaches past its carriers this many metres more than in its
+#: source, and :data:`OVERHANG_SHARE` of its side along that axis.
+OVERHANG = 0.08
+#: See :data:`OVERHANG`.
+OVERHANG_SHARE = 0.15
 
 
 class _Hull:
@@ -118,23 +128,74 @@ def _box_share(a, b) -> float:
     return common / smaller
 
 
+def _board(view: View, pid: int) -> bool:
+    """Whether part ``pid`` is a board off the floor (see :data:`SLAB`)."""
+    lo, hi = view.boxes[pid]
+    side = hi - lo
+    return pid not in view.grounded and side[2] < SLAB * min(side[0], side[1])
+
+
+def _carriers(view: View, pid: int) -> list:
+    """The corners (x, y) of where the parts under or beside board ``pid`` meet its
+    footprint (not those resting on it)."""
+    lo, hi = view.boxes[pid]
+    corners = []
+    for q, (qlo, qhi) in view.boxes.items():
+        if q == pid or view.box_gap(pid, q) > view.gap or qlo[2] >= hi[2] - view.gap:
+            continue  # apart, or resting on it
+        a = np.maximum(qlo[:2], lo[:2] - view.gap)
+        b = np.minimum(qhi[:2], hi[:2] + view.gap)
+        if np.all(b >= a):
+            corners += [a, b, [a[0], b[1]], [b[0], a[1]]]
+    return corners
+
+
+def _overhang(view: View, pid: int):
+    """``(4,) float``: how far board ``pid`` reaches past its carriers' corners on its
+    left, right, front and back sides, or ``None`` where nothing carries it."""
+    corners = _carriers(view, pid)
+    if not corners:
+        return None
+    lo, hi = view.boxes[pid]
+    c = np.array(corners, float)
+    return np.clip(np.array([c[:, 0].min() - lo[0], hi[0] - c[:, 0].max(),
+                             c[:, 1].min() - lo[1], hi[1] - c[:, 1].max()]), 0, None)
+
+
+def overhanging(view: View) -> list:
+    """``(board, side, metres past its carriers, metres in its source)`` for the boards that
+    reach past what carries them more than in their original shape, scaled with the board
+    (see the module doc)."""
+    out = []
+    for pid in view.boxes:
+        source = view.source_view(view.origins[pid])
+        if not _board(view, pid) or source is None or source is view:
+            continue
+        sp = view.source_parts[pid]
+        now = _overhang(view, pid)
+        before = _overhang(source, sp) if sp in source.boxes else None
+        if now is None or before is None:
+            continue
+        lo, hi = view.boxes[pid]
+        slo, shi = source.boxes[sp]
+        size = np.repeat(hi[:2] - lo[:2], 2)
+        scaled = before * size / np.maximum(np.repeat(shi[:2] - slo[:2], 2), 1e-12)
+        over = now - scaled - np.maximum(OVERHANG / view.metres, OVERHANG_SHARE * size)
+        k = int(np.argmax(over))
+        if over[k] > 0:
+            out.append((pid, ("left", "right", "front", "back")[k], float(now[k] * view.metres),
+                        float(scaled[k] * view.metres)))
+    return out
+
+
 def unsupported(view: View, judge_sources: bool = True) -> list:
     """The boards off the floor that nothing carries (see the module doc), leaving out
     those that were so in their original shape too (drawers hung under a desk's top)."""
     out = []
     for pid, (lo, hi) in view.boxes.items():
-        side = hi - lo
-        if pid in view.grounded or side[2] >= SLAB * min(side[0], side[1]) or (
-                judge_sources and view.source_view(view.origins[pid]) is view):
+        if not _board(view, pid) or (judge_sources and view.source_view(view.origins[pid]) is view):
             continue
-        corners = []
-        for q, (qlo, qhi) in view.boxes.items():
-            if q == pid or view.box_gap(pid, q) > view.gap or qlo[2] >= hi[2] - view.gap:
-                continue  # apart, or resting on it
-            a = np.maximum(qlo[:2], lo[:2] - view.gap)
-            b = np.minimum(qhi[:2], hi[:2] + view.gap)
-            if np.all(b >= a):
-                corners += [a, b, [a[0], b[1]], [b[0], a[1]]]
+        corners = _carriers(view, pid)
         middle = (lo[:2] + hi[:2]) / 2
         hull = _hull(np.array(corners)) if len(corners) >= 3 else None
         if hull is None:
@@ -153,8 +214,8 @@ def unsupported(view: View, judge_sources: bool = True) -> list:
 
 
 def check(view: View) -> list:
-    """``doubled_structure``, ``two_objects`` and ``unsupported_board`` (see the module
-    doc)."""
+    """``doubled_structure``, ``two_objects``, ``unsupported_board`` and
+    ``overhanging_board`` (see the module doc)."""
     st = stances(view)
     full = [o for o in st if st[o]["full"]]
     worst_doubled, worst_two = (0.0, None), (0.0, None)
@@ -198,4 +259,15 @@ def check(view: View) -> list:
                         + (" is" if len(loose) == 1 else " are") + " carried by nothing "
                         "around its middle") if loose else
                        "every board off the floor is carried around its middle", loose))
+    over = overhanging(view)
+    if over:
+        pid, side, now, before = over[0]
+        out.append(Finding("overhanging_board", False, now, before + OVERHANG,
+                           f"{view.describe(pid)} reaches {now:.2f} m past what carries it on "
+                           f"its {side} side ({before:.2f} m in its source, scaled)",
+                           [p for p, *_ in over]))
+    else:
+        out.append(Finding("overhanging_board", True, 0.0, OVERHANG,
+                           "no board reaches past what carries it much further than in its "
+                           "source"))
     return out
