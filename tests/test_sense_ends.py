@@ -117,3 +117,35 @@ def test_the_new_checks_run_in_their_place_of_the_order():
     names = [f.check for f in checks.geometric(generate("cart", 2, 0))]
     assert names.index("unsupported_board") < names.index("overhanging_board") \
         < names.index("loose_end") < names.index("standing_on_board") < names.index("idle_part")
+
+
+def test_a_chair_back_frame_without_its_slats_on_a_desk_has_lost_its_job():
+    chair = generate("chair", 2, 0)
+    desk = generate("desk", 2, 7)
+    frame = [p for p in chair.parts if p.label is None and any(
+        q.label == "leaning" for q in chair.parts if q.id in View(chair).graph[p.id])]
+    assert frame, "chair 2/0 has an unlabelled back frame holding its slats"
+    top = next(p for p in desk.parts if p.name == "top")
+    tlo, thi = desk.part_mesh(top.id).bounds
+    lift = thi[2] - min(chair.part_mesh(p.id).bounds[0][2] for p in frame)
+    shape = hybrid("x", pieces_of(desk) + [(chair, p.id, moved(chair, p.id, [0, 0, lift]),
+                                             p.name, None) for p in frame], ["desk"])
+    view = View(shape, None, {desk.id: desk, chair.id: chair})
+    lost = jobs.lost_jobs(view)
+    assert lost and set(lost) <= set(range(len(desk.parts), len(shape.parts)))
+    assert set(lost) <= set(jobs.idle_parts(view))
+    assert jobs.lost_jobs(View(chair)) == []
+
+
+def test_box_pieces_drop_only_shapes_whose_contacts_fall_apart_too():
+    from fame.evolution.crossover import box_pieces, pieces
+    from fame.geometry.preprocess import PreprocessParams
+
+    params = PreprocessParams()
+    table = generate("table", 2, 0)
+    assert box_pieces(table, params) == 1 == pieces(table, params)
+    top = next(p for p in table.parts if p.name == "top")
+    apart = hybrid("x", [(table, p.id, moved(table, p.id, [0, 0, 0.3]) if p.id == top.id
+                          else table.part_mesh(p.id), p.name, p.label) for p in table.parts])
+    assert box_pieces(apart, params) == 2
+    assert pieces(apart, params) >= 2

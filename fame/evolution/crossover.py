@@ -215,6 +215,31 @@ def pieces(shape, params) -> int:
     return len(found_contacts(shape, params)["graph"]["components"])
 
 
+def box_pieces(shape, params) -> int:
+    """How many pieces a composed shape's parts' boxes, grown by the contact threshold, fall
+    into: where more than one, its relation graph has more than one component too (a
+    contact needs the two parts' boxes to meet, :func:`fame.geometry.contacts.find_contacts`),
+    so the plan drops it without looking for its contacts."""
+    import networkx as nx
+
+    lo, hi = shape.vertices.min(axis=0), shape.vertices.max(axis=0)
+    grow = params.contact_threshold * float(np.linalg.norm(hi - lo))
+    boxes = {}
+    for pid in shape.part_ids:
+        v = shape.vertices[np.unique(shape.faces[shape.face_part == pid])]
+        if len(v):
+            boxes[pid] = (v.min(axis=0) - grow, v.max(axis=0) + grow)
+    g = nx.Graph()
+    g.add_nodes_from(boxes)
+    ids = list(boxes)
+    for i, a in enumerate(ids):
+        for b in ids[i + 1:]:
+            if not (np.maximum(boxes[a][0], boxes[b][0]) > np.minimum(boxes[a][1],
+                                                                      boxes[b][1])).any():
+                g.add_edge(a, b)
+    return nx.number_connected_components(g)
+
+
 def found_contacts(shape, params) -> dict:
     """A composed shape's contacts, as the offspring job finds them (``params``: the run's
     preprocessing)."""
@@ -757,6 +782,9 @@ def plan(population: dict, generation: int, required, budget: int, seed: int,
             missing = sorted(set(required) - labels_of(shape))
             if missing:
                 raise Dropped(f"missing labels {missing}")
+            apart = box_pieces(shape, params)
+            if apart > 1:
+                raise Dropped(f"disconnected: the parts' boxes fall into {apart} pieces")
             points = clones.dense_points(shape)
             twin = clone_of(points, shape.lineage["parents"], population, parent_points,
                             composed.get(move["target"], {}))

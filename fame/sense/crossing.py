@@ -6,15 +6,16 @@
   inside the other (their :class:`~fame.geometry.solids.Solid` s); it *crosses* when
   that box is deeper, along its thinnest side, than :data:`DEPTH` metres and two voxels
   (a contact is a film, a crossing a slab), or when one part runs out of the other on
-  two opposite sides (a thin post through a seat slab, whatever the share of its
+  two opposite sides (by :data:`THROUGH` of its thickness and :data:`POKE` metres) (a thin post through a seat slab, whatever the share of its
   volume inside). A container (a ``storage`` part: a wire basket, a drawer) is taken
   as its convex hull, so a leg through a basket's open wires crosses it.
 * ``floor_part``: a part on the floor (its bottom within :data:`NEAR_FLOOR` metres of
   it) that did not stand on the floor in its original shape (a board or a basket left there by an insertion), unless it is meant to
   (:data:`~fame.sense.base.GROUND_LABELS`: legs, wheels, runners, bases).
 * ``dangling_support``: a leg, wheel or runner (:data:`~fame.sense.base.GROUND_LABELS`)
-  that stands on nothing: neither on the floor nor on a part below it (a chair hung in
-  a shelf's frame by its back).
+  that stands on nothing: neither on the floor nor on a part below it, whose footprint
+  overlaps its own (a chair hung in a shelf's frame by its back, a base raised between
+  side panels it only touches).
 """
 
 from __future__ import annotations
@@ -27,8 +28,10 @@ from .base import GROUND_LABELS, View
 #: Two parts cross where their overlap is deeper than this many metres (and two voxels).
 DEPTH = 0.02
 #: A part runs out of another on a side when it reaches this share of the other's
-#: thickness beyond it (and :data:`DEPTH` metres).
-THROUGH = 0.5
+#: thickness beyond it (and :data:`POKE` metres): a board's end showing through a panel.
+THROUGH = 0.25
+#: See :data:`THROUGH` (metres).
+POKE = 0.005
 #: A part whose bottom is this close to the floor (metres) lies on it, for ``floor_part``.
 NEAR_FLOOR = 0.03
 #: Voxels along the longest side of a shape's box (parts that are not closed and convex).
@@ -53,12 +56,12 @@ def _solids(view: View, solids, ids):
     return pitch
 
 
-def _through(view: View, a: int, b: int, depth: float) -> bool:
+def _through(view: View, a: int, b: int) -> bool:
     """Whether part ``a`` runs out of part ``b`` on two opposite sides of b's thinnest axis,
     with its cross-section inside b's footprint there."""
     (la, ha), (lb, hb) = view.boxes[a], view.boxes[b]
     k = int(np.argmin(hb - lb))
-    margin = max(THROUGH * float(hb[k] - lb[k]), depth)
+    margin = max(THROUGH * float(hb[k] - lb[k]), POKE / view.metres)
     if not (la[k] < lb[k] - margin and ha[k] > hb[k] + margin):
         return False
     others = [i for i in range(3) if i != k]
@@ -74,7 +77,7 @@ def _cross(view: View, solids: dict, a: int, b: int, floor: float):
     if len(inside) < 3:
         return None
     depth = float(np.min(np.ptp(inside, axis=0)))
-    if _through(view, a, b, floor) or _through(view, b, a, floor):
+    if _through(view, a, b) or _through(view, b, a):
         return depth, "through"
     if depth > floor:
         return depth, "into"
@@ -158,8 +161,8 @@ def dangling(view: View) -> list:
         rests = False
         for q, (qlo, qhi) in view.boxes.items():
             if q == pid:
-                continue
-            across = np.all(qlo[:2] <= hi[:2] + view.gap) and np.all(qhi[:2] >= lo[:2] - view.gap)
+                continue  # under it: their footprints overlap, not only touch at a side
+            across = np.all(qlo[:2] < hi[:2] - view.gap) and np.all(qhi[:2] > lo[:2] + view.gap)
             if across and qlo[2] < lo[2] + view.gap and qhi[2] >= lo[2] - view.gap:
                 rests = True
                 break

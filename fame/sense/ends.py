@@ -26,7 +26,7 @@ from . import Finding
 from .base import FUNCTIONAL, View
 
 #: A part is long where its longest side is at least this many times its second.
-LONG = 3.0
+LONG = 2.0
 #: An end is this share of a long part's length at each extreme.
 END = 0.1
 

@@ -14,6 +14,14 @@ An *accessory* is spared: a part that touched one part in its original shape too
 (a pillow on a mattress, a basket's rim, a stroller's canopy, a stool's footrest)
 and still touches a part of that same shape. Such a part was designed to hang off its
 host; a part that joined two parts in its source and now joins one has lost its job.
+An unlabelled part whose job was to hold parts of some functional labels (a chair's
+back frame holds its ``leaning`` slats and stands on its ``sitting`` seat; a cart's posts
+hold its ``placement`` board and ``storage`` basket) has *lost its job* where it touches
+no part of any of those labels any more (a back frame without its slats standing in a
+desk). Legs and other ``support`` parts carry whatever stands on them, and parts that
+held no functional part in their source (stretchers, rails between legs) are not judged
+so.
+
 A *push handle* (a ``grasping`` part whose original shape rolls: some of its
 ``rolling`` parts on the floor) has a job only where the offspring rolls too: on a
 shape without wheels on the floor it is idle (a cart's handle frame left over a
@@ -60,10 +68,26 @@ def push_handles(view: View) -> list:
     return out
 
 
+def lost_jobs(view: View) -> list:
+    """The unlabelled parts that no longer touch a part of the functional labels they held
+    in their original shape (see the module doc)."""
+    out = []
+    for pid in view.part:
+        source = view.source_view(view.origins[pid])
+        sp = view.source_parts[pid]
+        if view.label(pid) is not None or source is None or source is view \
+                or sp not in source.graph:
+            continue
+        held = {source.label(q) for q in source.graph[sp]} & set(FUNCTIONAL)
+        if held and not held & {view.label(q) for q in view.graph[pid]}:
+            out.append(pid)
+    return out
+
+
 def idle_parts(view: View) -> list:
     """The parts of a shape with no job, in the order they were found (see the module doc)."""
     g = view.graph.copy()
-    idle = push_handles(view)
+    idle = push_handles(view) + [p for p in lost_jobs(view) if p not in push_handles(view)]
     functional = {p for p in g if view.label(p) in FUNCTIONAL and p not in idle}
     g.remove_nodes_from(idle)
     while True:
