@@ -149,3 +149,17 @@ def test_box_pieces_drop_only_shapes_whose_contacts_fall_apart_too():
                           else table.part_mesh(p.id), p.name, p.label) for p in table.parts])
     assert box_pieces(apart, params) == 2
     assert pieces(apart, params) >= 2
+
+
+def test_a_board_lying_inside_a_baskets_hull_crosses_it_however_thin():
+    basket = generate("basket", 2, 0)
+    shelf = generate("shelf", 2, 0)
+    body = next(p for p in basket.parts if p.label == "storage")
+    lo, hi = basket.part_mesh(body.id).bounds
+    z = lo[2] + 0.3 * (hi[2] - lo[2])
+    plank = board([lo[0] - 0.05, lo[1] + 0.02, z], [hi[0] + 0.05, hi[1] - 0.02, z + 0.015])
+    shape = hybrid("x", pieces_of(basket) + [(shelf, 6, plank, "shelf_board", "placement")],
+                   ["basket"])
+    found = crossing.crossings(View(shape, None, {basket.id: basket, shelf.id: shelf}))
+    assert found and found[0][3] == "in"
+    assert {found[0][1], found[0][2]} == {body.id, len(basket.parts)}

@@ -8,7 +8,8 @@
   (a contact is a film, a crossing a slab), or when one part runs out of the other on
   two opposite sides (by :data:`THROUGH` of its thickness and :data:`POKE` metres) (a thin post through a seat slab, whatever the share of its
   volume inside). A container (a ``storage`` part: a wire basket, a drawer) is taken
-  as its convex hull, so a leg through a basket's open wires crosses it.
+  as its convex hull, so a leg through a basket's open wires crosses it, and so does a
+  part with :data:`CONTAINED` of it inside the hull, however thin (a board in a basket).
 * ``floor_part``: a part on the floor (its bottom within :data:`NEAR_FLOOR` metres of
   it) that did not stand on the floor in its original shape (a board or a basket left there by an insertion), unless it is meant to
   (:data:`~fame.sense.base.GROUND_LABELS`: legs, wheels, runners, bases).
@@ -34,6 +35,9 @@ THROUGH = 0.25
 POKE = 0.005
 #: A part whose bottom is this close to the floor (metres) lies on it, for ``floor_part``.
 NEAR_FLOOR = 0.03
+#: A part with this share of its points inside a container's hull lies in it (crosses it),
+#: however thin it is: a board through a basket, a panel the basket hangs on.
+CONTAINED = 0.2
 #: Voxels along the longest side of a shape's box (parts that are not closed and convex).
 VOXELS = 64
 
@@ -73,10 +77,14 @@ def _cross(view: View, solids: dict, a: int, b: int, floor: float):
     ``None`` where they only touch (see the module doc)."""
     sa, sb = solids[_key(view, a)], solids[_key(view, b)]
     pa, pb = sa.points, sb.points
-    inside = np.concatenate([pa[sb.contains(pa)], pb[sa.contains(pb)]])
+    in_b, in_a = sb.contains(pa), sa.contains(pb)
+    inside = np.concatenate([pa[in_b], pb[in_a]])
     if len(inside) < 3:
         return None
     depth = float(np.min(np.ptp(inside, axis=0)))
+    for key, share in ((_key(view, b), in_b.mean()), (_key(view, a), in_a.mean())):
+        if isinstance(key, tuple) and share >= CONTAINED:
+            return depth, "in"
     if _through(view, a, b) or _through(view, b, a):
         return depth, "through"
     if depth > floor:
@@ -177,7 +185,8 @@ def check(view: View, solids=None) -> list:
     out = []
     if found:
         depth, a, b, how = found[0]
-        what = "runs through" if how == "through" else f"sinks {depth:.2f} m into"
+        what = {"through": "runs through", "in": "lies in the hull of"}.get(
+            how, f"sinks {depth:.2f} m into")
         out.append(Finding("crossing", False, depth, DEPTH,
                            f"{view.describe(a)} {what} {view.describe(b)}", [a, b]))
     else:

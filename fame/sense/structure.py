@@ -21,7 +21,7 @@ parts and is not a line. Two checks:
   footprints where they meet it must surround the middle of its footprint. A board
   touching one leg at a corner, or hanging under another board, is carried by nothing.
 
-* ``overhanging_board``: a board off the floor reaches past what carries it (the
+* ``overhanging_board``: a board (or a basket) off the floor reaches past what carries it (the
   parts under or beside it, as above) on some side by :data:`OVERHANG` metres and
   :data:`OVERHANG_SHARE` of its side more than it did in its original shape: a desk's
   top twice as deep as the shelf frame it lies on, a seat sticking out past its legs.
@@ -169,7 +169,8 @@ def overhanging(view: View) -> list:
     out = []
     for pid in view.boxes:
         source = view.source_view(view.origins[pid])
-        if not _board(view, pid) or source is None or source is view:
+        container = view.label(pid) == "storage" and pid not in view.grounded
+        if not (_board(view, pid) or container) or source is None or source is view:
             continue
         sp = view.source_parts[pid]
         now = _overhang(view, pid)
