@@ -163,3 +163,26 @@ def test_a_board_lying_inside_a_baskets_hull_crosses_it_however_thin():
     found = crossing.crossings(View(shape, None, {basket.id: basket, shelf.id: shelf}))
     assert found and found[0][3] == "in"
     assert {found[0][1], found[0][2]} == {body.id, len(basket.parts)}
+
+
+def test_a_bench_seat_raised_onto_a_desks_legs_is_too_high_and_a_bar_stool_is_not():
+    from fame.sense import heights
+
+    bench = generate("bench", 2, 0)
+    seat = next(p for p in bench.parts if p.label == "sitting")
+    desk = generate("desk", 2, 7)
+    lift = 0.3
+    raised = hybrid("x", [(bench, p.id, moved(bench, p.id, [0, 0, lift]) if p.id == seat.id
+                           else bench.part_mesh(p.id), p.name, p.label) for p in bench.parts],
+                    ["bench"])
+    # the seat is of another origin than the rest, as an exchange makes it
+    pieces = [(desk if p.id != seat.id else bench, p.id, raised.part_mesh(p.id), p.name,
+               p.label) for p in raised.parts]
+    view = View(hybrid("y", pieces, ["bench"]), None, {bench.id: bench, desk.id: desk})
+    found = heights.raised_seats(view)
+    assert [pid for pid, *_ in found] == [seat.id]
+    assert found[0][1] - found[0][2] >= lift - 1e-6 and found[0][1] > heights.SEAT_HIGH
+    assert not heights.check(view).passed
+    assert heights.raised_seats(View(bench)) == []
+    for index in range(6):  # the library's stools, bar stools among them, pass as parents
+        assert heights.check(View(generate("stool", 2, index))).passed

@@ -15,9 +15,9 @@ from .base import View
 #: The checks, in the order they are run and reported.
 ORDER = ("crossing", "floor_part", "dangling_support", "doubled_structure", "two_objects",
          "unsupported_board", "overhanging_board", "loose_end", "standing_on_board",
-         "idle_part", "seated_adult", "lying_adult", "knee_space", "placement_room",
-         "compartment_reach", "cart_handle", "wheels_on_ground", "loaded_stability",
-         "arrangement", "meeting")
+         "idle_part", "seat_height", "seated_adult", "lying_adult", "knee_space",
+         "placement_room", "compartment_reach", "cart_handle", "wheels_on_ground",
+         "loaded_stability", "arrangement", "meeting")
 
 
 def geometric(shape, graph=None, sources=None, solids=None, stop: bool = False) -> list:
@@ -41,14 +41,15 @@ def geometric(shape, graph=None, sources=None, solids=None, stop: bool = False) 
     -------
     list of Finding
     """
-    from . import crossing, ends, jobs, spaces, structure
+    from . import crossing, ends, heights, jobs, spaces, structure
 
     view = View(shape, graph, sources)
     solids = {} if solids is None else solids
     out = []
     for run in (lambda: crossing.check(view, solids), lambda: structure.check(view),
                 lambda: ends.check(view),
-                lambda: [jobs.check(view)], lambda: spaces.spaces(shape, solids)):
+                lambda: [jobs.check(view)], lambda: [heights.check(view)],
+                lambda: spaces.spaces(shape, solids)):
         found = run()
         out += found
         if stop and any(not f.passed for f in found):

@@ -2,17 +2,20 @@
 
 * ``crossing``: parts of different origins (``meta.source``) touch; none crosses
   another. Nor do two parts of one origin that did not cross in their original shape
-  (a board of a shelf scaled through its own side panels). The overlap of two such parts is the box of the points of each that lie
-  inside the other (their :class:`~fame.geometry.solids.Solid` s); it *crosses* when
-  that box is deeper, along its thinnest side, than :data:`DEPTH` metres and two voxels
-  (a contact is a film, a crossing a slab), or when one part runs out of the other on
-  two opposite sides (by :data:`THROUGH` of its thickness and :data:`POKE` metres) (a thin post through a seat slab, whatever the share of its
-  volume inside). A container (a ``storage`` part: a wire basket, a drawer) is taken
-  as its convex hull, so a leg through a basket's open wires crosses it, and so does a
-  part with :data:`CONTAINED` of it inside the hull, however thin (a board in a basket).
+  (a board of a shelf scaled through its own side panels). The overlap of two such
+  parts is the box of the points of each that lie inside the other (their
+  :class:`~fame.geometry.solids.Solid` s); it *crosses* when that box is deeper, along
+  its thinnest side, than :data:`DEPTH` metres and two voxels (a contact is a film, a
+  crossing a slab), or when one part runs out of the other on two opposite sides, by
+  :data:`THROUGH` of its thickness and :data:`POKE` metres (a thin post through a seat
+  slab, whatever the share of its volume inside). A container (a ``storage`` part: a
+  wire basket, a drawer) is taken as its convex hull, so a leg through a basket's open
+  wires crosses it, and so does a part with :data:`CONTAINED` of it inside the hull,
+  however thin (a board in a basket).
 * ``floor_part``: a part on the floor (its bottom within :data:`NEAR_FLOOR` metres of
-  it) that did not stand on the floor in its original shape (a board or a basket left there by an insertion), unless it is meant to
-  (:data:`~fame.sense.base.GROUND_LABELS`: legs, wheels, runners, bases).
+  it) that did not stand on the floor in its original shape (a board or a basket left
+  there by an insertion), unless it is meant to (:data:`~fame.sense.base.GROUND_LABELS`:
+  legs, wheels, runners, bases).
 * ``dangling_support``: a leg, wheel or runner (:data:`~fame.sense.base.GROUND_LABELS`)
   that stands on nothing: neither on the floor nor on a part below it, whose footprint
   overlaps its own (a chair hung in a shelf's frame by its back, a base raised between
