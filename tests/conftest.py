@@ -43,3 +43,11 @@ def trained():
     examples = [make_example(*item) for item in items]
     models = {kind: train_category(kind, examples) for kind in TRAINED_KINDS}
     return {"items": items, "examples": examples, "models": models}
+
+
+@pytest.fixture(scope="module")
+def population():
+    """The default run's four parents as population members (``tests/shapes.py``)."""
+    from shapes import PARENTS, parent_member
+
+    return {sid: parent_member(sid) for sid in PARENTS}

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from fame.geometry.preprocess import PreprocessParams
 from fame.library.primitives import box, cylinder
 from fame.geometry.shape import Part, Shape
+
+#: The preprocessing of the tests' population members (fewer contact samples than a run's).
+MEMBER_PARAMS = PreprocessParams(contact_samples=5000)
 
 
 def simple_chair(shape_id="simple_chair", back_label="leaning"):
@@ -62,3 +66,8 @@ def library_member(sid, params, seed=2):
     shape.id = sid
     c = contacts(shape, params)
     return Member.of(shape, c, groups(shape, c, params), 2)
+
+
+def parent_member(sid, seed=2):
+    """:func:`library_member` with :data:`MEMBER_PARAMS`."""
+    return library_member(sid, MEMBER_PARAMS, seed)

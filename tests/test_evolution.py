@@ -14,19 +14,10 @@ from fame.evolution.selections import (check_selections, read_constraints, read_
 from fame.evolution.pool import Group, labels_of, signature
 from fame.evolution.settings import constraints_schedule
 from fame.library import generate
-from fame.geometry.preprocess import PreprocessParams, groups
+from fame.geometry.preprocess import groups
 
-PARAMS = PreprocessParams(contact_samples=5000)
-from shapes import PARENTS, library_member  # noqa: E402
-
-
-def member(sid, seed=2):
-    return library_member(sid, PARAMS, seed)
-
-
-@pytest.fixture(scope="module")
-def population():
-    return {sid: member(sid) for sid in PARENTS}
+from shapes import MEMBER_PARAMS as PARAMS  # noqa: E402
+from shapes import parent_member as member  # noqa: E402
 
 
 def test_pool_is_small_whole_symmetry_groups_and_never_the_whole_shape(population):

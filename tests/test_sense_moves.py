@@ -1,23 +1,11 @@
 """Moves that make sense first, and the plan's screen with the offspring jobs' checks."""
 
 import numpy as np
-import pytest
 
 from fame.evolution import costs as C
 from fame.evolution import crossover as X
-from fame.geometry.preprocess import PreprocessParams
 
-PARAMS = PreprocessParams(contact_samples=5000)
-from shapes import PARENTS, library_member  # noqa: E402
-
-
-def member(sid, seed=2):
-    return library_member(sid, PARAMS, seed)
-
-
-@pytest.fixture(scope="module")
-def population():
-    return {sid: member(sid) for sid in PARENTS}
+from shapes import MEMBER_PARAMS as PARAMS
 
 
 def parts_named(m, *names):

@@ -222,13 +222,11 @@ def box_pieces(shape, params) -> int:
     so the plan drops it without looking for its contacts."""
     import networkx as nx
 
-    lo, hi = shape.vertices.min(axis=0), shape.vertices.max(axis=0)
-    grow = params.contact_threshold * float(np.linalg.norm(hi - lo))
-    boxes = {}
-    for pid in shape.part_ids:
-        v = shape.vertices[np.unique(shape.faces[shape.face_part == pid])]
-        if len(v):
-            boxes[pid] = (v.min(axis=0) - grow, v.max(axis=0) + grow)
+    from ..sense.base import View
+
+    view = View(shape)
+    grow = params.contact_threshold * view.diagonal
+    boxes = {pid: (lo - grow, hi + grow) for pid, (lo, hi) in view.boxes.items()}
     g = nx.Graph()
     g.add_nodes_from(boxes)
     ids = list(boxes)
@@ -486,23 +484,15 @@ def _add_label(builder, label, partner, pool, population, rng, sense=None) -> No
         _add_label_sensibly(builder, label, options, population, rng, sense)
         return
     group = options[int(rng.integers(len(options)))]
-    donor = population[group.shape]
     order = ["insertion", "exchange"] if rng.random() < 0.5 else ["exchange", "insertion"]
-    reasons = []
-    for operation in order:
-        try:
-            if operation == "insertion":
-                builder.insert(donor, list(group.parts), label)
-            else:
-                allowed = builder.allowed()
-                if not allowed:
-                    raise Dropped("no allowed group left to exchange")
-                out = allowed[int(rng.integers(len(allowed)))]
-                builder.exchange(list(out.parts), donor, list(group.parts), label)
-            return
-        except Dropped as exc:
-            reasons.append(f"{operation}: {exc}")
-    raise Dropped(f"cannot add missing label {label} ({'; '.join(reasons)})")
+
+    def drawn_outgoing():  # drawn only when the exchange is tried, as Algorithm 1 draws it
+        allowed = builder.allowed()
+        if not allowed:
+            raise Dropped("no allowed group left to exchange")
+        return allowed[int(rng.integers(len(allowed)))]
+
+    _first_that_works(builder, label, [(op, group, drawn_outgoing) for op in order], population)
 
 
 #: Most ways to add a missing label tried (:func:`_add_label` with sense).
@@ -532,8 +522,10 @@ def _add_label_sensibly(builder, label, options, population, rng, sense) -> None
 
 
 def _first_that_works(builder, label, ways, population) -> None:
-    """Add ``label`` by the first of ``ways`` (``(operation, group, outgoing group or
-    None)``) that works; else drop the candidate with every way's reason."""
+    """Add ``label`` by the first of ``ways`` (``(operation, group, outgoing)``: the
+    outgoing group of an exchange, or a function that draws it when it is tried, or
+    ``None`` for an insertion) that works; else drop the candidate with every way's
+    reason."""
     reasons = []
     for operation, group, out in ways:
         donor = population[group.shape]
@@ -541,6 +533,7 @@ def _first_that_works(builder, label, ways, population) -> None:
             if operation == "insertion":
                 builder.insert(donor, list(group.parts), label)
             else:
+                out = out() if callable(out) else out
                 builder.exchange(list(out.parts), donor, list(group.parts), label)
             return
         except Dropped as exc:

@@ -87,7 +87,8 @@ def lost_jobs(view: View) -> list:
 def idle_parts(view: View) -> list:
     """The parts of a shape with no job, in the order they were found (see the module doc)."""
     g = view.graph.copy()
-    idle = push_handles(view) + [p for p in lost_jobs(view) if p not in push_handles(view)]
+    handles = push_handles(view)
+    idle = handles + [p for p in lost_jobs(view) if p not in handles]
     functional = {p for p in g if view.label(p) in FUNCTIONAL and p not in idle}
     g.remove_nodes_from(idle)
     while True:
