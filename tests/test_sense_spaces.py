@@ -215,6 +215,37 @@ def test_a_seat_far_in_front_of_its_legs_tips_under_a_seated_adult():
     assert "seated adult" in f.detail and "seat part 0" in f.detail
 
 
+def test_a_seats_front_is_the_side_away_from_its_back():
+    chair = simple_chair("c")  # its back at +y: its front at -y
+    assert S.front_edge(S._Scene(chair), *chair.part_mesh(0).bounds) == (1, -1)
+    turned = simple_chair("t")
+    turned.vertices = turned.vertices[:, [1, 0, 2]] * [-1, 1, 1]  # the back now at -x
+    assert S.front_edge(S._Scene(turned), *turned.part_mesh(0).bounds) == (0, 1)
+    # its seat pushed out at the front (+x) tips it
+    (f,) = found(S.spaces(moved(turned, 0, [0.5, 0, 0])), "loaded_stability")
+    assert not f.passed and "front edge of seat part 0" in f.detail
+    # a bench-wide seat reaching far past its legs at both sides: a seated adult sits
+    # at its front, not at its ends, and it stands
+    wide = simple_chair("w")
+    seat = np.unique(wide.faces[wide.face_part == 0])
+    wide.vertices[seat, 0] *= 2.5
+    (f,) = found(S.spaces(wide), "loaded_stability")
+    assert f.passed
+
+
+@pytest.mark.parametrize("short, stands", [(0.02, True), (0.08, False)])
+def test_a_leg_that_ends_short_supports_a_seated_adult_only_where_the_chair_rocks_onto_it(
+        short, stands):
+    chair = simple_chair("c")
+    leg = 2  # the front left leg (x -0.19, y -0.19)
+    foot = np.unique(chair.faces[chair.face_part == leg])
+    bottom = foot[chair.vertices[foot, 2] < 0.01]
+    chair.vertices[bottom, 2] += short
+    (f,) = found(S.spaces(chair), "loaded_stability")
+    assert f.passed == stands
+    assert (short < S.ROCK) == stands
+
+
 def test_a_column_stools_base_and_rockers_support_it():
     stool = generate("stool", 2, 0)  # a seat on a column on a round base
     assert any(p.name == "base" for p in stool.parts)

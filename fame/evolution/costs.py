@@ -25,8 +25,8 @@ GRID = 6
 #: ``SPREAD`` costlier is drawn before the cheaper one about a quarter of the time.
 SPREAD = 0.35
 #: A group is grounded where its lowest point lies within this share of its shape's height
-#: of the floor.
-GROUNDED = 0.03
+#: of the floor (:data:`fame.geometry.placement.GROUNDED`).
+GROUNDED = placement.GROUNDED
 #: A group whose box fills more than this share of its shape's box is most of an object.
 WHOLE = 0.4
 #: An insertion whose group would land where the target's parts' boxes hold more than this
@@ -54,6 +54,7 @@ COST = {
                           # than the incoming one did (legs cannot hold a shelf's boards)
     "insertion": 0.5,     # an insertion (it adds; an exchange of the same sense comes first)
     "stance": 3.0,        # an insertion of parts that stand their shape on the floor
+    "casters": 1.0,       # ... but casters, under a shape that does not roll
     "whole": 2.0,         # ... of most of an object
     "idle": 1.5,          # ... of a group that has no functional label
     "no_context": 6.0,    # ... into a shape with none of its neighbours' labels
@@ -96,6 +97,8 @@ class Role:
     sources : tuple of str
         Its parts' original shapes and parts (:func:`fame.evolution.pool.part_source`),
         sorted.
+    casters : bool
+        Whether it is a set of casters (:func:`fame.geometry.placement.is_casters`).
     """
 
     lo: np.ndarray
@@ -111,6 +114,7 @@ class Role:
     layout: np.ndarray
     pieces: int
     sources: tuple
+    casters: bool = False
 
 
 def roles(member, extra=()) -> dict:
@@ -148,7 +152,8 @@ def roles(member, extra=()) -> dict:
                           frozenset(shape.part(p).label for p in touching
                                     if shape.part(p).label is not None), len(touching),
                           layout, pieces_left(shape, member.contacts, parts),
-                          tuple(sorted(part_source(shape.part(p), shape.id) for p in mine)))
+                          tuple(sorted(part_source(shape.part(p), shape.id) for p in mine)),
+                          placement.is_casters(shape, mine, member.contacts))
     return out
 
 
@@ -254,8 +259,10 @@ def insertion_cost(incoming: Role, target_labels, heights=None) -> float:
     ``target_labels`` (``heights``: its :func:`labelled_heights`): an insertion adds a
     function (a board, a basket, a back) where its neighbours' labels are and where the
     target has no part of that function at the same height, never a second stance nor
-    most of an object."""
+    most of an object; a set of casters goes under a shape that does not roll."""
     cost = COST["insertion"]
+    if incoming.casters and "rolling" not in set(target_labels):
+        return cost + COST["casters"]  # under the target (fame.geometry.compose.on_casters)
     if incoming.stance:
         cost += COST["stance"]
     if incoming.share > WHOLE:

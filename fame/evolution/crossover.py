@@ -217,25 +217,14 @@ def pieces(shape, params) -> int:
 
 def box_pieces(shape, params) -> int:
     """How many pieces a composed shape's parts' boxes, grown by the contact threshold, fall
-    into: where more than one, its relation graph has more than one component too (a
-    contact needs the two parts' boxes to meet, :func:`fame.geometry.contacts.find_contacts`),
-    so the plan drops it without looking for its contacts."""
-    import networkx as nx
-
+    into (:func:`fame.geometry.contacts.box_pieces`): where more than one, its relation
+    graph has more than one component too, so the plan drops it without looking for its
+    contacts."""
+    from ..geometry.contacts import box_pieces as pieces_of
     from ..sense.base import View
 
     view = View(shape)
-    grow = params.contact_threshold * view.diagonal
-    boxes = {pid: (lo - grow, hi + grow) for pid, (lo, hi) in view.boxes.items()}
-    g = nx.Graph()
-    g.add_nodes_from(boxes)
-    ids = list(boxes)
-    for i, a in enumerate(ids):
-        for b in ids[i + 1:]:
-            if not (np.maximum(boxes[a][0], boxes[b][0]) > np.minimum(boxes[a][1],
-                                                                      boxes[b][1])).any():
-                g.add_edge(a, b)
-    return nx.number_connected_components(g)
+    return pieces_of(view.boxes, params.contact_threshold * view.diagonal)
 
 
 def found_contacts(shape, params) -> dict:
@@ -312,7 +301,8 @@ class Builder:
 
     def insert(self, donor: Member, incoming, label=None, check_place: bool = True) -> None:
         """Insert ``incoming`` parts of ``donor``; an exchange instead if the place is taken
-        (``check_place=False`` inserts as recorded, when a plan is replayed).
+        (``check_place=False`` inserts as recorded, when a plan is replayed). Casters put
+        under the offspring (:func:`fame.geometry.compose.on_casters`) take no part's place.
 
         Raises
         ------
@@ -331,7 +321,9 @@ class Builder:
         except placement.OutOfBounds as exc:
             raise Dropped(str(exc)) from None
         new = [p for p in shape.part_ids if p >= offset]
-        occupant = occupying_part(self.shape, shape.subset(new).vertices) if check_place else None
+        under = (shape.lineage or {}).get("placement", {}).get("fit") == "casters"
+        occupant = occupying_part(self.shape, shape.subset(new).vertices) \
+            if check_place and not under else None
         if occupant is None:
             self._record(shape, offset, donor, incoming, "insertion", None, label, None)
             return

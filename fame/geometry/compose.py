@@ -249,6 +249,8 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=N
 
     if contacts_donor is None:
         contacts_donor = contacts(donor, PreprocessParams())
+    if placement.is_casters(donor, incoming, contacts_donor) and not placement.rolls(target):
+        return on_casters(target, donor, incoming, shape_id, contacts_donor, bounds)
     vb, fb, pb = _kept(donor, incoming)
     offsets = placement.context_offsets(donor, incoming, contacts_donor)
     placed = placement.insertion_placement(vb, offsets, target)
@@ -275,6 +277,62 @@ def insert(target, donor, incoming, shape_id: str, contacts_donor=None, bounds=N
                                   "anchors": placed.matched, "fit": fit_name,
                                   "transform": placed.to_json(),
                                   "snap": [round(float(x), 6) for x in shift]}
+    return shape
+
+
+def on_casters(target, donor, incoming, shape_id: str, contacts_donor: dict,
+               bounds=None) -> Shape:
+    """A set of casters (``incoming`` parts of ``donor``) put under ``target``, which is
+    lifted onto them: an insertion whose contacts land on the parts the target stands on.
+
+    Each caster (a connected piece of the set in its donor: a wheel and its axle) keeps its
+    size in metres, the set no taller than
+    :data:`~fame.geometry.placement.CASTER_HEIGHT`, within ``bounds``, and goes under one of the target's feet
+    (:func:`~fame.geometry.placement.caster_places`); the target is lifted by the set's
+    height, so that its feet rest on the casters. ``lineage.placement`` records the fit
+    ``casters``, the number of casters and the lift.
+    """
+    import networkx as nx
+
+    from . import placement
+    from .units import metres_per_unit
+
+    bounds = bounds or placement.BOUNDS
+    incoming = sorted(set(incoming))
+    graph = nx.Graph()
+    graph.add_nodes_from(incoming)
+    graph.add_edges_from(e for e in contacts_donor["graph"]["edges"]
+                         if e[0] in graph and e[1] in graph)
+    units = sorted(sorted(u) for u in nx.connected_components(graph))
+    priors = {pid: placement.prior_scale(donor.part(pid)) for pid in incoming}
+    lo_s, hi_s = bounds.scale
+    uniform = {pid: float(np.prod(p)) ** (1 / 3) for pid, p in priors.items()}
+    vb, fb, pb = _kept(donor, incoming)
+    bottom = float(vb[:, 2].min())
+    scale = metres_per_unit(donor) / metres_per_unit(target)
+    height = float(vb[:, 2].max() - bottom) * metres_per_unit(donor)
+    scale *= min(1.0, placement.CASTER_HEIGHT / max(height, 1e-9))
+    scale = float(np.clip(scale, max(lo_s / u for u in uniform.values()),
+                          min(hi_s / u for u in uniform.values())))
+    unit_vertices = [np.unique(fb[np.isin(pb, u)]) for u in units]
+    unit_boxes = [placement.box(vb[k]) for k in unit_vertices]
+    floor = float(target.vertices[:, 2].min())
+    places = placement.caster_places(unit_boxes, placement.grounded_boxes(target), scale)
+    placed = vb.copy()
+    for mine, (ulo, uhi), where in zip(unit_vertices, unit_boxes, places):
+        middle = np.array([(ulo[0] + uhi[0]) / 2, (ulo[1] + uhi[1]) / 2, bottom])
+        placed[mine] = np.array([where[0], where[1], floor]) + scale * (vb[mine] - middle)
+    lift = scale * float(vb[:, 2].max() - bottom)
+    va, fa, pa = _kept(target, target.part_ids)
+    va = va + np.array([0.0, 0.0, lift])
+    scales = {pid: priors[pid] * scale for pid in incoming}
+    shape = _assemble(target, target.part_ids, (va, fa, pa), donor, incoming,
+                      (placed, fb, pb), shape_id, "insertion", [], scales)
+    shape.lineage["placement"] = {"refined": False, "matched_contacts": 0,
+                                  "anchors": len(units), "fit": "casters",
+                                  "transform": placement.Placement(
+                                      np.zeros(3), np.zeros(3), np.full(3, scale)).to_json(),
+                                  "lift": round(lift, 6), "snap": [0.0, 0.0, 0.0]}
     return shape
 
 

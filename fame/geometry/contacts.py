@@ -220,3 +220,25 @@ def relation_graph(contacts):
     g.add_nodes_from(contacts["graph"]["nodes"])
     g.add_edges_from(tuple(e) for e in contacts["graph"]["edges"])
     return g
+
+
+def box_pieces(boxes: dict, grow: float) -> int:
+    """How many pieces parts fall into when two meet where their boxes, each grown by
+    ``grow``, overlap (``boxes``: part id -> ``(lo, hi)``).
+
+    A contact needs the two parts' boxes, grown by the threshold, to meet
+    (:func:`find_contacts`), so where this is more than one the relation graph has more
+    than one component too: a cheap test before the contacts are looked for.
+    """
+    import networkx as nx
+
+    g = nx.Graph()
+    g.add_nodes_from(boxes)
+    ids = list(boxes)
+    lo = {pid: np.asarray(boxes[pid][0], float) - grow for pid in ids}
+    hi = {pid: np.asarray(boxes[pid][1], float) + grow for pid in ids}
+    for i, a in enumerate(ids):
+        for b in ids[i + 1:]:
+            if not (np.maximum(lo[a], lo[b]) > np.minimum(hi[a], hi[b])).any():
+                g.add_edge(a, b)
+    return nx.number_connected_components(g)

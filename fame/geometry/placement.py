@@ -20,7 +20,9 @@ Part group exchange puts group ``g_in`` of a donor shape in place of group
 
 Part group insertion (:func:`insertion_placement`) puts a group where its mean
 offset to its labeled neighbours in the source matches the offset to the
-target's parts with the same labels.
+target's parts with the same labels; a set of casters (:func:`is_casters`) goes under
+a shape that does not roll instead, each caster under one of the parts it stood on
+(:func:`caster_places`), the shape lifted onto them.
 
 Every placed part keeps, in ``meta["scale"]``, its per-axis scale against the
 part it first came from (crossover never rotates). A fit is *in bounds* when,
@@ -503,3 +505,82 @@ def part_vertices(shape, part_ids) -> np.ndarray:
     """Vertices of the faces of some parts of a shape."""
     faces = shape.faces[np.isin(shape.face_part, list(part_ids))]
     return shape.vertices[np.unique(faces)]
+
+
+#: Fewest ``rolling`` parts of a set of casters (:func:`is_casters`).
+CASTERS = 3
+#: Tallest a set of casters is made (metres), within the bounds: furniture's casters lift
+#: it 5 to 10 cm (a cart's big wheels under a chair would raise its seat out of reach).
+CASTER_HEIGHT = 0.1
+#: A part stands on the floor where its lowest point lies within this share of its shape's
+#: height of the shape's lowest point.
+GROUNDED = 0.03
+
+
+def grounded_boxes(shape) -> dict:
+    """Part id -> box ``(lo, hi)`` of the parts a shape stands on (:data:`GROUNDED`)."""
+    lo, hi = box(shape.vertices)
+    floor = lo[2] + GROUNDED * (hi[2] - lo[2])
+    out = {}
+    for pid in shape.part_ids:
+        v = part_vertices(shape, [pid])
+        if len(v) and v[:, 2].min() <= floor:
+            out[pid] = box(v)
+    return out
+
+
+def rolls(shape) -> bool:
+    """Whether a shape stands on ``rolling`` parts."""
+    return any(shape.part(p).label == "rolling" for p in grounded_boxes(shape))
+
+
+def is_casters(shape, parts, contacts: dict | None = None) -> bool:
+    """Whether parts of a shape are a set of casters: at least :data:`CASTERS` ``rolling``
+    parts that stand the shape on the floor, every other part unlabelled (their axles or
+    forks), and (where its ``contacts`` are given) every unlabelled part that holds one of
+    the wheels in the shape among them: a wheel without its fork is no caster."""
+    parts = list(parts)
+    labels = [shape.part(p).label for p in parts]
+    rolling = [p for p, label in zip(parts, labels) if label == "rolling"]
+    if len(rolling) < CASTERS or not all(label in ("rolling", None) for label in labels):
+        return False  # decided by the labels alone, before the parts' boxes are measured
+    standing = grounded_boxes(shape)
+    if not all(p in standing for p in rolling):
+        return False
+    if contacts is None:
+        return True
+    wheels, mine = set(rolling), set(parts)
+    holders = {b if a in wheels else a for a, b in contacts["graph"]["edges"]
+               if (a in wheels) != (b in wheels)}
+    return all(q in mine for q in holders if shape.part(q).label is None)
+
+
+def caster_places(units: list, feet: dict, scale: float) -> list:
+    """Where each caster of a set goes under a shape: its middle, ``(x, y)``.
+
+    The casters' middles (``units``: per caster its box ``(lo, hi)`` in its source) are
+    mapped, axis by axis, from the span of the set onto the span of the parts the shape
+    stands on (``feet``: their boxes), kept inside it by the casters' half width
+    (``scale`` times their source size); each then moves to the nearest point of the
+    footprint of the foot nearest the corner of the span it maps to, so that it carries
+    a foot (a chair's leg, a shelf's side panel rather than the base between them).
+    """
+    middles = np.array([(lo[:2] + hi[:2]) / 2 for lo, hi in units])
+    boxes = list(feet.values())
+    half = scale * max(float(np.max(hi[:2] - lo[:2])) for lo, hi in units) / 2
+    feet_lo = np.min([b[0][:2] for b in boxes], axis=0)
+    feet_hi = np.max([b[1][:2] for b in boxes], axis=0)
+    inner_lo, inner_hi = feet_lo + half, feet_hi - half
+    inner_lo, inner_hi = (np.minimum(inner_lo, (feet_lo + feet_hi) / 2),
+                          np.maximum(inner_hi, (feet_lo + feet_hi) / 2))
+    m_lo, m_hi = middles.min(axis=0), middles.max(axis=0)
+    span = np.where(m_hi - m_lo > 1e-9, m_hi - m_lo, 1.0)
+    share = np.where(m_hi - m_lo > 1e-9, (middles - m_lo) / span, 0.5)
+    out = []
+    for k in range(len(units)):
+        corner = feet_lo + share[k] * (feet_hi - feet_lo)
+        foot = min(boxes, key=lambda b: float(np.linalg.norm(
+            np.clip(corner, b[0][:2], b[1][:2]) - corner)))
+        out.append(np.clip(inner_lo + share[k] * (inner_hi - inner_lo), foot[0][:2],
+                           foot[1][:2]))
+    return out

@@ -14,6 +14,7 @@ The checks:
   and nothing that stood on the floor stands on another object's board
   (``loose_end``, ``standing_on_board``);
 * :mod:`fame.sense.heights`: a seat at a height people sit at (``seat_height``);
+* :mod:`fame.sense.backs`: a back about as wide as its seat (``back_width``);
 * :mod:`fame.sense.jobs`: every part has a job (``idle_part``);
 * :mod:`fame.sense.structure`: one support structure per piece
   (``doubled_structure``, ``two_objects``, ``unsupported_board``,

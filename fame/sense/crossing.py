@@ -15,7 +15,8 @@
 * ``floor_part``: a part on the floor (its bottom within :data:`NEAR_FLOOR` metres of
   it) that did not stand on the floor in its original shape (a board or a basket left
   there by an insertion), unless it is meant to (:data:`~fame.sense.base.GROUND_LABELS`:
-  legs, wheels, runners, bases).
+  legs, wheels, runners, bases) or holds a wheel (a small caster's fork reaches down to
+  its wheel's middle).
 * ``dangling_support``: a leg, wheel or runner (:data:`~fame.sense.base.GROUND_LABELS`)
   that stands on nothing: neither on the floor nor on a part below it, whose footprint
   overlaps its own (a chair hung in a shelf's frame by its back, a base raised between
@@ -143,6 +144,13 @@ def crossings(view: View, solids=None) -> list:
     return sorted(out, key=lambda c: -c[0])
 
 
+def _holds_wheel(view: View, pid: int) -> bool:
+    """Whether a part holds a wheel of its own origin (a caster's fork or axle: it reaches
+    down to the wheel's middle)."""
+    return any(view.label(q) == "rolling" and view.origins[q] == view.origins[pid]
+               and view.box_gap(pid, q) <= view.gap for q in view.boxes if q != pid)
+
+
 def floor_parts(view: View) -> list:
     """Parts on the floor that did not stand on it in their original shape and are not
     meant to (see the module doc)."""
@@ -150,7 +158,7 @@ def floor_parts(view: View) -> list:
     near = view.bounds[0][2] + max(NEAR_FLOOR / view.metres, view.ground_z - view.bounds[0][2])
     for pid, (lo, _) in view.boxes.items():
         if lo[2] > near or view.label(pid) in GROUND_LABELS \
-                or view.origins[pid] == view.shape.id:
+                or view.origins[pid] == view.shape.id or _holds_wheel(view, pid):
             continue
         source = view.source_view(view.origins[pid])
         if source is None:

@@ -12,7 +12,8 @@ floor. Two checks compare the offspring with that:
   a chair's, a cabinet's panels) now stands, off the floor, only on the board, seat or
   basket of another origin (:data:`~fame.sense.base.FUNCTIONAL` parts): a stool set on a
   shelf's lower board, a chair on a cart's platform. Standing on a frame or a base
-  (support or unlabelled parts) is how an exchange of structures looks, and passes.
+  (support or unlabelled parts) is how an exchange of structures looks, and passes; so
+  does standing on casters (``rolling`` parts).
 
 A part of the shape's own origin (every parent) passes both; so does one whose source
 is not known.
@@ -102,8 +103,8 @@ def on_boards(view: View) -> list:
         pts = _points(view, pid)
         under = _met(view, pid, pts[pts[:, 2] <= lo[2] + view.gap]) - {"floor"}
         under = {q for q in under if abs(view.boxes[q][1][2] - lo[2]) <= view.gap}  # tops
-        if under and all(view.label(q) in FUNCTIONAL and view.origins[q] != view.origins[pid]
-                         for q in under):
+        if under and all(view.label(q) in FUNCTIONAL and view.label(q) != "rolling"
+                         and view.origins[q] != view.origins[pid] for q in under):
             out.append((pid, sorted(under)))
     return out
 

@@ -71,7 +71,9 @@ the other checks).
   1.3 m) above the floor and that lies at a side: within :data:`HANDLE_SIDE` (10%)
   of the shape's width or depth of that side of the box of what stands at the
   handle's height and above (a carrycot below a stroller's handle may reach
-  farther back). Figure: the handle's height, metres.
+  farther back). Casters that a cart gave another object, with nothing else of it
+  but their axles (:func:`casters_only`), need no handle. Figure: the handle's
+  height, metres.
 * ``wheels_on_ground``: on a shape with ``rolling`` parts, every wheel touches the
   ground: its lowest point lies within
   :data:`~fame.geometry.validity.GROUND_SHARE` (1%) of the shape's height plus
@@ -80,18 +82,19 @@ the other checks).
 * ``loaded_stability``: the shape stands in use. Its own mass, :data:`OWN_MASS`
   (15 kg), lies over its parts in proportion to their volumes, at their centroids
   (:func:`part_masses`). One load at a time is added: a seated adult,
-  :data:`ADULT` (75 kg), at the front edge of each seat (the middle of its x, its
-  top, :data:`SEAT_EDGE` in from its lowest y, where the forward overturning tests
-  of EN 1022 and ISO 7174 load a seat), and :data:`LOAD` (10 kg) at each corner of
+  :data:`ADULT` (75 kg), at the front edge of each seat (the middle of that edge, the
+  seat's top, :data:`SEAT_EDGE` in from it, where the forward overturning tests of EN
+  1022 and ISO 7174 load a seat; the front is the side away from the seat's back,
+  :func:`front_edge`, its lowest y where it has none), and :data:`LOAD` (10 kg) at each corner of
   each ``placement`` part's top in turn (its extreme point towards the corner, a
   round top's too, :data:`LOAD_EDGE` in from both edges: a load rests on a top,
   not on its rim); the empty shape is one more case. The
   centre of mass of every case projects inside the support polygon, within
   :data:`TOLERANCE` (1 cm): the convex hull of the ground-touching vertices
   (those within :data:`~fame.geometry.validity.GROUND_SHARE` of the height plus
-  :data:`GROUND_SLACK` of the floor, as the wheels: legs, a column stool's base, a
-  sled's runners, wheels, and a real model's leg that ends a centimetre short,
-  onto which it rocks; :func:`~fame.geometry.validity.inside_hull`). Rockers roll:
+  :data:`ROCK` (0.03 m) of the floor: legs, a column stool's base, a sled's runners,
+  wheels, and a real model's leg that ends a few centimetres short or a star base's
+  raised arm tips, onto which it rocks; :func:`~fame.geometry.validity.inside_hull`). Rockers roll:
   a shape on
   ``rocking`` parts stands on their whole footprint. Figure: the signed distance,
   metres, of the worst case's centre of mass from the hull's edges (positive
@@ -181,6 +184,10 @@ HANDLE_SIDE = 0.1
 #: the floor (a real model's legs end a centimetre apart: loaded, it rocks onto the
 #: shorter one).
 GROUND_SLACK = 0.01
+#: A foot that ends this many metres above the floor (with the height's share) still
+#: supports a loaded shape: the shape rocks onto it (a real model's short leg, a star
+#: base's raised arm tips).
+ROCK = 0.03
 #: A seated adult, kg, at a seat's front edge.
 ADULT = 75.0
 #: ... pressing this many metres in from the seat's front edge (the forward overturning
@@ -709,6 +716,8 @@ def cart_handle(scene) -> list:
     wheeled = any(p.name == "handle" for p in grasping)
     if not (set(scene.shape.categories) & set(HANDLE_KINDS) or wheeled):
         return []
+    if not grasping and casters_only(scene.shape):
+        return []  # a cart gave it only its casters: a desk on casters, not a cart
     if not grasping:
         return [Finding("cart_handle", False, None, HANDLE_HIGH,
                         "no grasping part: nothing to push it by")]
@@ -732,6 +741,17 @@ def cart_handle(scene) -> list:
     return [Finding("cart_handle", not bad, up, HANDLE_HIGH,
                     at if not bad else f"no handle at hand height at a side: {at}",
                     [] if not bad else [best.id])]
+
+
+def casters_only(shape) -> bool:
+    """Whether the shapes its ``rolling`` parts came from gave it nothing else but
+    unlabelled parts (their axles): casters put under another object."""
+    from ..geometry.compose import source
+
+    origin = {p.id: source(p, shape.id)["shape"] for p in shape.parts}
+    wheels = {origin[p.id] for p in shape.parts if p.label == "rolling"}
+    return bool(wheels) and all(p.label in ("rolling", None) for p in shape.parts
+                                if origin[p.id] in wheels)
 
 
 def wheels_on_ground(scene) -> list:
@@ -784,17 +804,32 @@ def part_masses(scene) -> tuple:
     return ids, OWN_MASS * volumes / volumes.sum(), np.asarray(centres)
 
 
+def front_edge(scene, lo, hi) -> tuple:
+    """The front edge of a seat of box ``lo``, ``hi``: ``(axis, -1 or 1)``, the side away
+    from the back nearest over it (a ``leaning`` part whose top rises over the seat's);
+    -y where it has none (the library's front)."""
+    middle = (lo + hi) / 2
+    backs = [scene.boxes[p.id] for p in scene.labelled("leaning")
+             if scene.boxes[p.id][1][2] > hi[2]]
+    if not backs:
+        return 1, -1
+    near = min(backs, key=lambda b: float(np.linalg.norm(((b[0] + b[1]) / 2 - middle)[:2])))
+    away = ((near[0] + near[1]) / 2 - middle)[:2]
+    axis = int(np.argmax(np.abs(away)))
+    return axis, (-1 if away[axis] > 0 else 1)
+
+
 def _loads(scene) -> list:
     """The load cases: ``(what, part id or None, kg, point (3,))``."""
     cases = [("the empty shape", None, 0.0, np.zeros(3))]
     for ids, lo, hi in seats(scene):
         middle = (lo + hi) / 2
-        for axis, side, name in ((1, -1, "front"), (0, -1, "left"), (0, 1, "right")):
-            inset = min(scene.units(SEAT_EDGE), 0.5 * float(hi[axis] - lo[axis]))
-            point = np.array([middle[0], middle[1], hi[2]])
-            point[axis] = (lo[axis] + inset) if side < 0 else (hi[axis] - inset)
-            cases.append((f"a seated adult ({ADULT:.0f} kg) at the {name} edge of "
-                          f"{_seat_name(ids)}", ids, ADULT, point))
+        axis, side = front_edge(scene, lo, hi)
+        inset = min(scene.units(SEAT_EDGE), 0.5 * float(hi[axis] - lo[axis]))
+        point = np.array([middle[0], middle[1], hi[2]])
+        point[axis] = (lo[axis] + inset) if side < 0 else (hi[axis] - inset)
+        cases.append((f"a seated adult ({ADULT:.0f} kg) at the front edge of "
+                      f"{_seat_name(ids)}", ids, ADULT, point))
     inset = scene.units(LOAD_EDGE)
     for top in scene.labelled("placement"):
         v = scene.verts[top.id]
@@ -814,7 +849,7 @@ def support(scene) -> np.ndarray:
     """The ``(m, 2)`` points whose convex hull supports the shape: its ground-touching
     vertices and, for rockers on the ground, their whole footprint."""
     v = scene.shape.vertices
-    level = scene.floor + scene.ground()
+    level = scene.floor + GROUND_SHARE * scene.height + scene.units(ROCK)
     ground = [v[v[:, 2] <= level][:, :2]]
     for p in scene.labelled("rocking"):
         pv = scene.verts[p.id]
