@@ -59,6 +59,20 @@ def _config(models, evolution: dict) -> str:
     return yaml.safe_dump(config)
 
 
+def _priors() -> list:
+    """The arrangement priors the generation's offspring jobs read (``results/models``
+    of the workdir, learned from its library: models trained elsewhere have none beside
+    them); made in the untimed setup, as a run learns them once, before its first
+    generation."""
+    import yaml
+
+    from ..vocab import CATEGORIES
+
+    repo = Path(__file__).resolve().parents[2]
+    kinds = yaml.safe_load((repo / "config.yaml").read_text())["library"]["kinds"]
+    return [f"results/models/{k}.prior.json" for k in kinds if k in CATEGORIES]
+
+
 def _job_work(workdir) -> float:
     """Seconds of work inside the generation's jobs, from their logs' ``done in`` lines."""
     total = 0.0
@@ -96,7 +110,7 @@ def one_generation(models, evolution: dict) -> dict:
     """Time one generation with these ``evolution`` settings through Snakemake (module doc)."""
     with tempfile.TemporaryDirectory(prefix="fame-bench-") as tmp:
         (Path(tmp) / "config.yaml").write_text(_config(models, evolution))
-        setup = _snakemake(tmp, "results/gen0/selected.json")
+        setup = _snakemake(tmp, "results/gen0/selected.json", *_priors())
         wall = _snakemake(tmp, "results/gen1/ranked.json")
         summary = json.loads((Path(tmp) / "results" / "gen1" / "candidates.json").read_text())
         work = _job_work(tmp)
