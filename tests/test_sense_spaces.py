@@ -224,13 +224,26 @@ def test_a_seats_front_is_the_side_away_from_its_back():
     # its seat pushed out at the front (+x) tips it
     (f,) = found(S.spaces(moved(turned, 0, [0.5, 0, 0])), "loaded_stability")
     assert not f.passed and "front edge of seat part 0" in f.detail
-    # a bench-wide seat reaching far past its legs at both sides: a seated adult sits
-    # at its front, not at its ends, and it stands
+    # a chair's seat only a little wider than its legs is loaded at its front's middle only
+    wider = simple_chair("w")
+    seat = np.unique(wider.faces[wider.face_part == 0])
+    wider.vertices[seat, 0] *= 1.5
+    (f,) = found(S.spaces(wider), "loaded_stability")
+    assert f.passed
+
+
+def test_a_bench_wide_seat_on_legs_in_its_middle_tips_when_one_sits_at_an_end():
     wide = simple_chair("w")
     seat = np.unique(wide.faces[wide.face_part == 0])
-    wide.vertices[seat, 0] *= 2.5
+    wide.vertices[seat, 0] *= 2.5  # 1.1 m: two places, the legs under the middle one
+    assert np.ptp(wide.vertices[seat, 0]) >= 2 * S.SEAT_PLACE
     (f,) = found(S.spaces(wide), "loaded_stability")
-    assert f.passed
+    assert not f.passed and f.parts == [0] and "end" in f.detail
+    for index in range(3):  # benches and sofas on legs at their ends stand
+        for kind in ("bench", "sofa"):
+            shape = generate(kind, 7, index)
+            (f,) = found(S.spaces(shape), "loaded_stability")
+            assert f.passed, (shape.id, f.detail)
 
 
 @pytest.mark.parametrize("short, stands", [(0.02, True), (0.08, False)])

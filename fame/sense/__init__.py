@@ -13,8 +13,11 @@ The checks:
 * :mod:`fame.sense.ends`: every long part's ends meet what they met in their source,
   and nothing that stood on the floor stands on another object's board
   (``loose_end``, ``standing_on_board``);
-* :mod:`fame.sense.heights`: a seat at a height people sit at (``seat_height``);
-* :mod:`fame.sense.backs`: a back about as wide as its seat (``back_width``);
+* :mod:`fame.sense.heights`: a seat at a height people sit at, with room to sit on
+  (``seat_height``, ``seat_depth``);
+* :mod:`fame.sense.backs`: a back that fits its seat, as wide, as deep and where it
+  stood in its source, and one back per seat (``back_width``, ``back_depth``,
+  ``back_place``, ``doubled_back``);
 * :mod:`fame.sense.jobs`: every part has a job (``idle_part``);
 * :mod:`fame.sense.structure`: one support structure per piece
   (``doubled_structure``, ``two_objects``, ``unsupported_board``,

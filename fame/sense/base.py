@@ -143,6 +143,25 @@ class View:
             cache[origin] = View(self.sources[origin])
         return cache[origin]
 
+    def whole_seat(self, seats) -> list:
+        """The ``sitting`` parts ``seats`` with those that make one seat with them: slats
+        whose tops lie within :data:`fame.sense.spaces.SLAT_GAP` of each other's, side by
+        side within it (a bench's seat slats, of which its back meets one)."""
+        from .spaces import SLAT_GAP
+
+        gap = SLAT_GAP / self.metres
+        sitting = [p for p in self.boxes if self.label(p) == "sitting"]
+        out, todo = set(seats), list(seats)
+        while todo:
+            alo, ahi = self.boxes[todo.pop()]
+            for q in sitting:
+                blo, bhi = self.boxes[q]
+                apart = np.maximum(0.0, np.maximum(alo[:2] - bhi[:2], blo[:2] - ahi[:2]))
+                if q not in out and abs(ahi[2] - bhi[2]) <= gap and np.all(apart <= gap):
+                    out.add(q)
+                    todo.append(q)
+        return sorted(out)
+
     def box_gap(self, a: int, b: int) -> float:
         """The distance between the boxes of parts ``a`` and ``b`` (0 where they meet)."""
         (la, ha), (lb, hb) = self.boxes[a], self.boxes[b]

@@ -15,7 +15,8 @@ from .base import View
 #: The checks, in the order they are run and reported.
 ORDER = ("crossing", "floor_part", "dangling_support", "doubled_structure", "two_objects",
          "unsupported_board", "overhanging_board", "loose_end", "standing_on_board",
-         "idle_part", "seat_height", "back_width", "seated_adult", "lying_adult", "knee_space",
+         "idle_part", "seat_height", "seat_depth", "back_width", "back_depth", "back_place",
+         "back_contact", "doubled_back", "seated_adult", "lying_adult", "knee_space",
          "placement_room", "compartment_reach", "cart_handle", "wheels_on_ground",
          "loaded_stability", "arrangement", "meeting")
 
@@ -48,8 +49,9 @@ def geometric(shape, graph=None, sources=None, solids=None, stop: bool = False) 
     out = []
     for run in (lambda: crossing.check(view, solids), lambda: structure.check(view),
                 lambda: ends.check(view),
-                lambda: [jobs.check(view)], lambda: [heights.check(view)],
-                lambda: [backs.check(view)],
+                lambda: [jobs.check(view)],
+                lambda: [heights.check(view), heights.depth_check(view)],
+                lambda: backs.check(view),
                 lambda: spaces.spaces(shape, solids)):
         found = run()
         out += found

@@ -85,7 +85,9 @@ the other checks).
   :data:`ADULT` (75 kg), at the front edge of each seat (the middle of that edge, the
   seat's top, :data:`SEAT_EDGE` in from it, where the forward overturning tests of EN
   1022 and ISO 7174 load a seat; the front is the side away from the seat's back,
-  :func:`front_edge`, its lowest y where it has none), and :data:`LOAD` (10 kg) at each corner of
+  :func:`front_edge`, its lowest y where it has none; a seat at least two
+  :data:`SEAT_PLACE` wide is loaded at the middle of the place at each end of that edge
+  too: a bench on a small base in its middle tips when one sits at an end), and :data:`LOAD` (10 kg) at each corner of
   each ``placement`` part's top in turn (its extreme point towards the corner, a
   round top's too, :data:`LOAD_EDGE` in from both edges: a load rests on a top,
   not on its rim); the empty shape is one more case. The
@@ -193,6 +195,10 @@ ADULT = 75.0
 #: ... pressing this many metres in from the seat's front edge (the forward overturning
 #: test of EN 1022 and ISO 7174 loads a seat 60 mm from its front edge).
 SEAT_EDGE = 0.06
+#: The width of one sitter's place, metres: a seat at least two places wide (a bench, a
+#: sofa) is loaded at the front edge of the place at each end too (EN 16139 and EN 1022
+#: load each seating position of a unit for several people).
+SEAT_PLACE = 0.5
 #: A load on a placement part, kg, at each corner of its top in turn.
 LOAD = 10.0
 #: ... resting this many metres in from the top's edges, on both sides of the corner.
@@ -830,6 +836,14 @@ def _loads(scene) -> list:
         point[axis] = (lo[axis] + inset) if side < 0 else (hi[axis] - inset)
         cases.append((f"a seated adult ({ADULT:.0f} kg) at the front edge of "
                       f"{_seat_name(ids)}", ids, ADULT, point))
+        along, place = 1 - axis, scene.units(SEAT_PLACE)
+        if hi[along] - lo[along] >= 2 * place:  # a seat for several: one sits at an end
+            for end, name in ((lo[along] + place / 2, "one end"),
+                              (hi[along] - place / 2, "the other end")):
+                at = point.copy()
+                at[along] = end
+                cases.append((f"a seated adult ({ADULT:.0f} kg) at the front edge of "
+                              f"{_seat_name(ids)}, at {name}", ids, ADULT, at))
     inset = scene.units(LOAD_EDGE)
     for top in scene.labelled("placement"):
         v = scene.verts[top.id]
