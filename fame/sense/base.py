@@ -143,6 +143,15 @@ class View:
             cache[origin] = View(self.sources[origin])
         return cache[origin]
 
+    def in_source(self, pid: int):
+        """``(source View, part id there)`` of part ``pid``, or ``None`` where it is of this
+        shape's own origin, its original is not among the sources, or has no such part."""
+        source = self.source_view(self.origins[pid])
+        part = self.source_parts[pid]
+        if source is None or source is self or part not in source.boxes:
+            return None
+        return source, part
+
     def whole_seat(self, seats) -> list:
         """The ``sitting`` parts ``seats`` with those that make one seat with them: slats
         whose tops lie within :data:`fame.sense.spaces.SLAT_GAP` of each other's, side by

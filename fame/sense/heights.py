@@ -41,12 +41,10 @@ def raised_seats(view: View) -> list:
     doc)."""
     out = []
     for pid in view.boxes:
-        source = view.source_view(view.origins[pid])
-        sp = view.source_parts[pid]
-        if view.label(pid) != "sitting" or source is None or source is view \
-                or sp not in source.boxes:
+        found = view.in_source(pid) if view.label(pid) == "sitting" else None
+        if found is None:
             continue
-        now, before = _top(view, pid), _top(source, sp)
+        now, before = _top(view, pid), _top(*found)
         if before <= SEAT_HIGH < now and now - before >= RAISE:
             out.append((pid, now, before))
     return out
@@ -86,11 +84,8 @@ def shallow_seats(view: View) -> list:
         now = _side(view, seat)
         if now >= SEAT_SHALLOW:
             continue
-        before = []
-        for q in seat:
-            source = view.source_view(view.origins[q])
-            if source is not None and source is not view and view.source_parts[q] in source.boxes:
-                before.append(_side(source, source.whole_seat([view.source_parts[q]])))
+        before = [_side(source, source.whole_seat([part]))
+                  for source, part in filter(None, map(view.in_source, seat))]
         if before and now < SHRUNK * max(before):
             out.append((seat, now, max(before)))
     return out
